@@ -90,6 +90,56 @@ fn loads_by_id(sim: &Simulation) -> Vec<([f64; 3], [f64; 3])> {
     v
 }
 
+/// Force and torque on each particle by global id, from the kernel's totals (what the
+/// integrator reads).
+fn kernel_loads_by_id(sim: &Simulation) -> Vec<([f64; 3], [f64; 3])> {
+    let (w, loads) = (sim.world(), &sim.pair_list().loads);
+    let mut v = vec![([0.0; 3], [0.0; 3]); w.len()];
+    for k in 0..w.len() {
+        v[w.id[k] as usize] = (loads.force[k], loads.torque[k]);
+    }
+    v
+}
+
+/// Largest |component| of the forces and of the torques.
+fn load_scales(l: &[([f64; 3], [f64; 3])]) -> (f64, f64) {
+    let max = |f: &dyn Fn(&([f64; 3], [f64; 3])) -> [f64; 3]| {
+        l.iter()
+            .flat_map(|x| f(x).map(f64::abs))
+            .fold(0.0, f64::max)
+    };
+    (max(&|x| x.0), max(&|x| x.1))
+}
+
+/// Every force and torque of `b` equals that of `a` to 1e-12 of the largest one.
+fn assert_same_loads(a: &[([f64; 3], [f64; 3])], b: &[([f64; 3], [f64; 3])]) {
+    let (fs, ts) = load_scales(a);
+    assert!(fs > 0.0 && ts > 0.0, "contact forces and torques expected");
+    for ((f0, t0), (f1, t1)) in a.iter().zip(b) {
+        for c in 0..3 {
+            assert!((f0[c] - f1[c]).abs() < 1e-12 * fs, "{f0:?} vs {f1:?}");
+            assert!((t0[c] - t1[c]).abs() < 1e-12 * ts, "{t0:?} vs {t1:?}");
+        }
+    }
+}
+
+#[test]
+fn kernel_totals_equal_the_sums_over_the_pair_slots_with_and_without_rolling() {
+    // The kernel sums each particle's loads itself (first-member pairs, then the deferred
+    // reactions); the slots keep every pair's force, so the two must agree to round-off,
+    // rolling torques included, also after a re-sort renames the particles.
+    for rolling in [0.0, 0.1] {
+        let mut p = dense_linear(400, 1e4, 1000.0, 0.1, 4);
+        p.contact.rolling_friction = rolling;
+        let mut sim = Simulation::new(&p).unwrap();
+        sim.prepare().unwrap();
+        sim.run_shear(0.05, 0.05, &mut |_| {}).unwrap();
+        assert_same_loads(&loads_by_id(&sim), &kernel_loads_by_id(&sim));
+        sim.resort_now().unwrap();
+        assert_same_loads(&loads_by_id(&sim), &kernel_loads_by_id(&sim));
+    }
+}
+
 #[test]
 fn resorting_keeps_every_force_and_torque() {
     // A re-sort renames particles and rebuilds the list; forces and torques on each particle
@@ -98,22 +148,7 @@ fn resorting_keeps_every_force_and_torque() {
     sim.run_shear(0.1, 0.1, &mut |_| {}).unwrap();
     let before = loads_by_id(&sim);
     sim.resort_now().unwrap();
-    let after = loads_by_id(&sim);
-    let scale = before
-        .iter()
-        .map(|(f, _)| f[0].abs() + f[1].abs() + f[2].abs())
-        .fold(0.0, f64::max);
-    let tscale = before
-        .iter()
-        .map(|(_, t)| t[0].abs() + t[1].abs() + t[2].abs())
-        .fold(0.0, f64::max);
-    assert!(tscale > 0.0, "frictional torques expected");
-    for ((f0, t0), (f1, t1)) in before.iter().zip(&after) {
-        for a in 0..3 {
-            assert!((f0[a] - f1[a]).abs() < 1e-12 * scale, "{f0:?} vs {f1:?}");
-            assert!((t0[a] - t1[a]).abs() < 1e-12 * tscale, "{t0:?} vs {t1:?}");
-        }
-    }
+    assert_same_loads(&before, &loads_by_id(&sim));
 }
 
 #[test]

@@ -1,16 +1,20 @@
 //! The pair kernel: for every listed pair, the contact force and torques from the contact
 //! law into the pair's slot, and the contact sums the measurement and the barostat need
-//! (Love–Weber stress, contacts, overlaps, stiffness), reduced per fixed-size chunk of pairs
-//! so that the totals do not depend on the thread count.
+//! (Love–Weber stress, contacts, overlaps, stiffness), reduced per fixed-size chunk of rows
+//! so that the totals do not depend on the thread count; and the per-particle force and
+//! torque totals (`loads`) that the integrator reads.
 
 use super::contact::{ContactLaw, PairKinematics};
+use super::loads::Reaction;
 use super::neighbour::{PairList, PairSlot, RollSlot};
 use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
 
-/// Pairs per reduction chunk (fixed: the reduction order must not depend on the threads).
-pub const PAIR_CHUNK: usize = 2048;
+/// Particles per force chunk: a chunk computes the pairs of a contiguous range of rows, owns
+/// the loads of its rows' first members and defers the reactions (see `loads`). Fixed: the
+/// summation order must not depend on the threads.
+pub const ROW_CHUNK: usize = 256;
 
 /// Contact sums over one chunk of pairs (and, once reduced, over the whole list).
 #[derive(Clone, Copy, Debug, Default)]
@@ -77,24 +81,50 @@ fn pair_forces_with<L: ContactLaw, const FULL: bool>(
     partial: &mut Vec<ContactSums>,
     dt: f64,
 ) -> ContactSums {
-    let chunks = list.slots.len().div_ceil(PAIR_CHUNK);
+    let n = w.len();
+    let chunks = n.div_ceil(ROW_CHUNK);
     partial.resize(chunks, ContactSums::default());
-    if L::ROLLING {
-        list.slots
-            .par_chunks_mut(PAIR_CHUNK)
-            .zip(list.roll.par_chunks_mut(PAIR_CHUNK))
-            .zip(partial.par_iter_mut())
-            .enumerate()
-            .for_each(|(c, ((s, r), out))| {
-                *out = chunk::<L, FULL>(law, w, s, Some(r), dt, c * PAIR_CHUNK)
-            });
-    } else {
-        list.slots
-            .par_chunks_mut(PAIR_CHUNK)
-            .zip(partial.par_iter_mut())
-            .enumerate()
-            .for_each(|(c, (s, out))| *out = chunk::<L, FULL>(law, w, s, None, dt, c * PAIR_CHUNK));
+    let PairList {
+        slots,
+        roll,
+        row_start,
+        loads,
+        ..
+    } = list;
+    assert!(row_start.len() == n + 1 && (!L::ROLLING || roll.len() == slots.len()));
+    loads.prepare(n, chunks);
+    // Each chunk takes the pairs of its rows (contiguous: the list is sorted by i).
+    let mut parts: Vec<(&mut [PairSlot], &mut [RollSlot])> = Vec::with_capacity(chunks);
+    let (mut rest, mut rest_roll) = (&mut slots[..], &mut roll[..]);
+    for c in 0..chunks {
+        let (a, b) = (c * ROW_CHUNK, ((c + 1) * ROW_CHUNK).min(n));
+        let len = (row_start[b] - row_start[a]) as usize;
+        let (mine, others) = std::mem::take(&mut rest).split_at_mut(len);
+        rest = others;
+        let (mine_roll, others_roll) =
+            std::mem::take(&mut rest_roll).split_at_mut(if L::ROLLING { len } else { 0 });
+        rest_roll = others_roll;
+        parts.push((mine, mine_roll));
     }
+    let rows = &row_start[..];
+    parts
+        .into_par_iter()
+        .zip(loads.force.par_chunks_mut(ROW_CHUNK))
+        .zip(loads.torque.par_chunks_mut(ROW_CHUNK))
+        .zip(loads.reactions.par_iter_mut())
+        .zip(partial.par_iter_mut())
+        .enumerate()
+        .for_each(|(c, (((((s, r), force), torque), reactions), out))| {
+            let out_rows = RowLoads {
+                first: c * ROW_CHUNK,
+                force,
+                torque,
+                reactions,
+            };
+            let roll = if L::ROLLING { Some(r) } else { None };
+            *out = chunk::<L, FULL>(law, w, rows, s, roll, out_rows, dt);
+        });
+    loads.scatter();
     let mut total = ContactSums::default();
     for p in partial.iter() {
         total.add(p);
@@ -108,14 +138,24 @@ fn species_of(w: &World, i: usize) -> u8 {
     w.species.get(i).copied().unwrap_or(0)
 }
 
+/// Where one chunk's rows put their loads: the totals of rows `first..first + force.len()`
+/// and the reactions on the second members.
+struct RowLoads<'a> {
+    first: usize,
+    force: &'a mut [V3],
+    torque: &'a mut [V3],
+    reactions: &'a mut Vec<Reaction>,
+}
+
 #[inline(always)]
 fn chunk<L: ContactLaw, const FULL: bool>(
     law: &L,
     w: &World,
+    rows: &[u32],
     slots: &mut [PairSlot],
     mut roll: Option<&mut [RollSlot]>,
+    out: RowLoads,
     dt: f64,
-    first: usize,
 ) -> ContactSums {
     let mut sums = ContactSums::default();
     let shear = w.shear_rate;
@@ -135,97 +175,119 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             && omega.len() == n_particles
             && inv_mass.len() == n_particles
     );
-    for (k, s) in slots.iter_mut().enumerate() {
-        let (i, j) = (s.i as usize, s.j as usize);
-        assert!(i < n_particles && j < n_particles);
-        // SAFETY: i, j < n_particles, the common length of every per-particle array (asserted
-        // above; the optimiser hoists neither check, but both are one compare per pair against
-        // fourteen indexed loads).
-        let at = |v: &[V3], k: usize| unsafe { *v.get_unchecked(k) };
-        let at1 = |v: &[f64], k: usize| unsafe { *v.get_unchecked(k) };
-        let l = w.cell.min_image(sub(at(pos, i), at(pos, j)));
-        let r2 = norm2(l);
-        let (ri, rj) = (at1(radius, i), at1(radius, j));
-        let rs = ri + rj;
-        let mut dummy = [0.0; 3];
-        let hist_r = match roll.as_mut() {
-            Some(r) => &mut r[k].torque,
-            None => &mut dummy,
-        };
-        // Species only matter to a cohesive law (a dry kernel never reads them).
-        let species = if L::COHESIVE {
-            [species_of(w, i), species_of(w, j)]
-        } else {
-            [0, 0]
-        };
-        // A cohesive bond (the pair interacted at the last step) survives separation up to
-        // the law's reach; a dry law compiles this test away.
-        let bonded = L::COHESIVE && s.touching && {
-            let reach = rs + law.bond_reach(species, ri * rj / rs);
-            r2 < reach * reach
-        };
-        if r2 >= rs * rs && !bonded {
-            // Not touching: clear the slot (once — most listed pairs stay apart for many steps).
-            if s.touching {
-                s.xi = [0.0; 3];
-                s.force = [0.0; 3];
-                s.lever = [0.0; 3];
-                *hist_r = [0.0; 3];
-                s.touching = false;
+    out.reactions.clear();
+    let base = rows[out.first] as usize;
+    for (row, (force_i, torque_i)) in out.force.iter_mut().zip(out.torque.iter_mut()).enumerate() {
+        let i = out.first + row;
+        let mut f_sum = [0.0; 3];
+        let mut t_sum = [0.0; 3];
+        for p in rows[i] as usize..rows[i + 1] as usize {
+            let k = p - base;
+            let s = &mut slots[k];
+            let j = s.j as usize;
+            assert!(i < n_particles && j < n_particles);
+            // SAFETY: i, j < n_particles, the common length of every per-particle array
+            // (asserted above; the optimiser hoists neither check, but both are one compare per
+            // pair against fourteen indexed loads).
+            let at = |v: &[V3], k: usize| unsafe { *v.get_unchecked(k) };
+            let at1 = |v: &[f64], k: usize| unsafe { *v.get_unchecked(k) };
+            let l = w.cell.min_image(sub(at(pos, i), at(pos, j)));
+            let r2 = norm2(l);
+            let (ri, rj) = (at1(radius, i), at1(radius, j));
+            let rs = ri + rj;
+            let mut dummy = [0.0; 3];
+            let hist_r = match roll.as_mut() {
+                Some(r) => &mut r[k].torque,
+                None => &mut dummy,
+            };
+            // Species only matter to a cohesive law (a dry kernel never reads them).
+            let species = if L::COHESIVE {
+                [species_of(w, i), species_of(w, j)]
+            } else {
+                [0, 0]
+            };
+            // A cohesive bond (the pair interacted at the last step) survives separation up
+            // to the law's reach; a dry law compiles this test away.
+            let bonded = L::COHESIVE && s.touching && {
+                let reach = rs + law.bond_reach(species, ri * rj / rs);
+                r2 < reach * reach
+            };
+            if r2 >= rs * rs && !bonded {
+                // Not touching: clear the slot (once — most listed pairs stay apart for many
+                // steps).
+                if s.touching {
+                    s.xi = [0.0; 3];
+                    s.force = [0.0; 3];
+                    s.lever = [0.0; 3];
+                    *hist_r = [0.0; 3];
+                    s.touching = false;
+                }
+                continue;
             }
-            continue;
-        }
-        let r = r2.sqrt();
-        let n = scale(l, 1.0 / r);
-        let overlap = rs - r;
-        let (wi, wj) = (at(omega, i), at(omega, j));
-        // Contact-point relative velocity (half step): peculiar difference + streaming γ̇ l_y ex
-        // − (Ri ωi + Rj ωj) × n; the normal part from the predicted full-step velocities.
-        let mut v_rel = sub(at(vel, i), at(vel, j));
-        v_rel[0] += shear * l[1];
-        let v_rel = sub(v_rel, cross(axpy(scale(wi, ri), rj, wj), n));
-        let mut v_pred = sub(at(vel_pred, i), at(vel_pred, j));
-        v_pred[0] += shear * l[1];
-        let vn = dot(v_pred, n);
-        let (imi, imj) = (at1(inv_mass, i), at1(inv_mass, j));
-        let kin = PairKinematics {
-            n,
-            overlap,
-            vn,
-            v_rel,
-            w_rel: sub(wi, wj),
-            m_eff: 1.0 / (imi + imj),
-            r_eff: ri * rj / rs,
-            radii: [ri, rj],
-            species,
-        };
-        let resp = law.respond(&kin, dt, &mut s.xi, hist_r);
-        s.force = resp.force;
-        s.lever = resp.lever;
-        s.touching = true;
-        if FULL {
-            for a in 0..3 {
-                for b in 0..3 {
-                    sums.fl[a][b] += resp.force[a] * l[b];
+            let r = r2.sqrt();
+            let n = scale(l, 1.0 / r);
+            let overlap = rs - r;
+            let (wi, wj) = (at(omega, i), at(omega, j));
+            // Contact-point relative velocity (half step): peculiar difference + streaming
+            // γ̇ l_y ex − (Ri ωi + Rj ωj) × n; the normal part from the predicted full-step
+            // velocities.
+            let mut v_rel = sub(at(vel, i), at(vel, j));
+            v_rel[0] += shear * l[1];
+            let v_rel = sub(v_rel, cross(axpy(scale(wi, ri), rj, wj), n));
+            let mut v_pred = sub(at(vel_pred, i), at(vel_pred, j));
+            v_pred[0] += shear * l[1];
+            let vn = dot(v_pred, n);
+            let (imi, imj) = (at1(inv_mass, i), at1(inv_mass, j));
+            let kin = PairKinematics {
+                n,
+                overlap,
+                vn,
+                v_rel,
+                w_rel: sub(wi, wj),
+                m_eff: 1.0 / (imi + imj),
+                r_eff: ri * rj / rs,
+                radii: [ri, rj],
+                species,
+            };
+            let resp = law.respond(&kin, dt, &mut s.xi, hist_r);
+            s.force = resp.force;
+            s.lever = resp.lever;
+            s.touching = true;
+            // Torques: R_i·lever + M on i, R_j·lever − M on j (M the rolling torque on i).
+            let m_roll = *hist_r;
+            f_sum = add(f_sum, resp.force);
+            t_sum = add(t_sum, axpy(m_roll, ri, resp.lever));
+            out.reactions.push(Reaction {
+                j: j as u32,
+                force: scale(resp.force, -1.0),
+                torque: sub(scale(resp.lever, rj), m_roll),
+            });
+            if FULL {
+                for a in 0..3 {
+                    for b in 0..3 {
+                        sums.fl[a][b] += resp.force[a] * l[b];
+                    }
+                }
+                sums.elastic_energy += resp.elastic_energy;
+            } else {
+                for a in 0..3 {
+                    sums.fl[a][a] += resp.force[a] * l[a];
                 }
             }
-            sums.elastic_energy += resp.elastic_energy;
-        } else {
-            for a in 0..3 {
-                sums.fl[a][a] += resp.force[a] * l[a];
+            sums.contacts += 1.0;
+            let ratio = overlap / rs;
+            if FULL {
+                sums.overlap_ratio += ratio;
+            }
+            sums.stiffness_yy += resp.normal_stiffness * n[1] * n[1] * l[1] * l[1];
+            sums.stiffness_iso += resp.normal_stiffness * r2;
+            if ratio > sums.max_overlap_ratio {
+                sums.max_overlap_ratio = ratio;
+                sums.max_overlap_pair = p;
             }
         }
-        sums.contacts += 1.0;
-        let ratio = overlap / rs;
-        if FULL {
-            sums.overlap_ratio += ratio;
-        }
-        sums.stiffness_yy += resp.normal_stiffness * n[1] * n[1] * l[1] * l[1];
-        sums.stiffness_iso += resp.normal_stiffness * r2;
-        if ratio > sums.max_overlap_ratio {
-            sums.max_overlap_ratio = ratio;
-            sums.max_overlap_pair = first + k;
-        }
+        *force_i = f_sum;
+        *torque_i = t_sum;
     }
     sums
 }

@@ -1,7 +1,7 @@
-//! Time integration: velocity Verlet in its leapfrog form, fused with the force gather.
+//! Time integration: velocity Verlet in its leapfrog form, one fused kick–drift pass.
 //!
 //! Stored velocities are v(t − Δt/2). One pass per particle (parallel, fixed chunks):
-//! gather F(t), T(t) from the pair slots in a fixed order; v(t) = v(t − Δt/2) + a Δt/2 (used for
+//! read F(t), T(t) from the kernel's per-particle totals (`loads`); v(t) = v(t − Δt/2) + a Δt/2 (used for
 //! the kinetic sums); v(t + Δt/2) = v(t) + a Δt/2; r(t + Δt) = r(t) + (v + γ̇ y ex) Δt; wrap.
 //! The normal damping at t + Δt uses the prediction v(t + Δt) ≈ v(t + Δt/2) + a(t) Δt/2,
 //! written in the same pass: second order in Δt, where the half-step velocity of LAMMPS
@@ -64,39 +64,26 @@ impl KineticSums {
     }
 }
 
-/// Force and torque on particle i, summed over its pairs in a fixed order.
+/// Force and torque on particle i, summed from the pair slots (rows, then the transposed
+/// index). The integrator reads the kernel's totals (`PairList::loads`) instead; this is the
+/// independent reference tests compare them with.
 pub fn gather(list: &PairList, radius: f64, i: usize) -> (V3, V3) {
-    assert!(i + 1 < list.row_start.len() && i + 1 < list.col_start.len());
-    // SAFETY: the row and column ranges and the pair indices were all built together by
-    // `PairList::build` and index within `slots`, `roll` and `col_pair`.
-    unsafe { gather_unchecked(list, radius, i) }
-}
-
-/// `gather` without bounds checks, for the hot pass.
-///
-/// # Safety
-/// `list` must be a list built by `PairList::build` and `i` one of its particles.
-#[inline(always)]
-unsafe fn gather_unchecked(list: &PairList, radius: f64, i: usize) -> (V3, V3) {
     let mut f = [0.0; 3];
     let mut lever = [0.0; 3];
     let mut roll = [0.0; 3];
-    let (rows, cols) = (&list.row_start, &list.col_start);
-    for p in *rows.get_unchecked(i) as usize..*rows.get_unchecked(i + 1) as usize {
-        let s = list.slots.get_unchecked(p);
-        f = add(f, s.force);
-        lever = add(lever, s.lever);
+    for p in list.row_start[i] as usize..list.row_start[i + 1] as usize {
+        f = add(f, list.slots[p].force);
+        lever = add(lever, list.slots[p].lever);
         if list.rolling {
-            roll = add(roll, list.roll.get_unchecked(p).torque);
+            roll = add(roll, list.roll[p].torque);
         }
     }
-    for k in *cols.get_unchecked(i) as usize..*cols.get_unchecked(i + 1) as usize {
-        let p = *list.col_pair.get_unchecked(k) as usize;
-        let s = list.slots.get_unchecked(p);
-        f = sub(f, s.force);
-        lever = add(lever, s.lever);
+    for &p in &list.col_pair[list.col_start[i] as usize..list.col_start[i + 1] as usize] {
+        let p = p as usize;
+        f = sub(f, list.slots[p].force);
+        lever = add(lever, list.slots[p].lever);
         if list.rolling {
-            roll = sub(roll, list.roll.get_unchecked(p).torque);
+            roll = sub(roll, list.roll[p].torque);
         }
     }
     (f, axpy(roll, radius, lever))
@@ -145,6 +132,11 @@ pub fn advance(
     let shear = w.shear_rate;
     let cell = w.cell.clone();
     let (radius, inv_mass, inv_inertia) = (&w.radius, &w.inv_mass, &w.inv_inertia);
+    let (force, torque) = (&list.loads.force[..], &list.loads.torque[..]);
+    assert!(
+        force.len() == n && torque.len() == n,
+        "loads of another world"
+    );
     let h = 0.5 * dt;
     w.pos
         .par_chunks_mut(PARTICLE_CHUNK)
@@ -158,10 +150,7 @@ pub fn advance(
             let mut s = KineticSums::empty();
             for k in 0..pos.len() {
                 let i = c * PARTICLE_CHUNK + k;
-                assert!(i < n);
-                // SAFETY: the list was built for this world (`Pipeline` rebuilds it whenever the
-                // world changes) and i < n.
-                let (f, t) = unsafe { gather_unchecked(list, radius[i], i) };
+                let (f, t) = (force[i], torque[i]);
                 let (im, ii) = (inv_mass[i], inv_inertia[i]);
                 // v(t) from v(t − Δt/2); the SLLOD term uses the latest v'_y.
                 let v_full = axpy(vel[k], h, accel(f, im, vel[k], shear));
@@ -213,7 +202,7 @@ pub fn kinetic_now(w: &World, list: &PairList, dt: f64) -> KineticSums {
         .map(|c| {
             let mut s = KineticSums::empty();
             for i in c * PARTICLE_CHUNK..((c + 1) * PARTICLE_CHUNK).min(w.len()) {
-                let (f, t) = gather(list, w.radius[i], i);
+                let (f, t) = (list.loads.force[i], list.loads.torque[i]);
                 let v_full = axpy(w.vel[i], h, accel(f, w.inv_mass[i], w.vel[i], shear));
                 let w_full = axpy(w.omega[i], h * w.inv_inertia[i], t);
                 accumulate(

@@ -3,7 +3,7 @@
 //!
 //! Layout (rapier-like): `world` (the serialisable state), `pipeline` (scratch buffers and
 //! the step stages), `params` (plain parameters), `contact` (the composed laws), `neighbour`
-//! (linked cells + Verlet list + history), `forces` (pair kernel), `integrate` (velocity
+//! (linked cells + Verlet list + history), `forces` (pair kernel), `loads` (per-particle totals), `integrate` (velocity
 //! Verlet), `cell` (Lees–Edwards geometry), `barostat` (stress control), `timestep`,
 //! `prepare` (insertion + compression), `packing` (save/load), `simulation` (the API).
 
@@ -12,6 +12,7 @@ pub mod cell;
 pub mod contact;
 pub mod forces;
 pub mod integrate;
+pub mod loads;
 pub mod neighbour;
 pub mod packing;
 pub mod params;

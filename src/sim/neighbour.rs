@@ -12,6 +12,7 @@
 //! indices (i < j restored by swapping, which flips the sign of the history) and sorted.
 
 use super::cell::{wrap_coord, LeesEdwardsCell};
+use super::loads::ParticleLoads;
 use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
@@ -70,6 +71,9 @@ pub struct PairList {
     pub col_pair: Vec<u32>,
     /// Rebuilds so far.
     pub builds: u64,
+    /// Force and torque totals per particle of the last force evaluation (the kernel's
+    /// output beside the slots; renamed with the particles on a re-sort).
+    pub loads: ParticleLoads,
     cand: Vec<u32>,
     cand_len: Vec<u32>,
     cap: usize,
@@ -148,6 +152,7 @@ impl PairList {
             rank[old as usize] = new as u32;
         }
         w.permute(&order);
+        self.loads.permute(&order);
         self.collect_carried(Some(&rank));
         self.renamed = true;
     }
