@@ -275,15 +275,18 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 }
             }
             sums.contacts += 1.0;
-            let ratio = overlap / rs;
             if FULL {
-                sums.overlap_ratio += ratio;
+                sums.overlap_ratio += overlap / rs;
             }
             sums.stiffness_yy += resp.normal_stiffness * n[1] * n[1] * l[1] * l[1];
             sums.stiffness_iso += resp.normal_stiffness * r2;
-            if ratio > sums.max_overlap_ratio {
-                sums.max_overlap_ratio = ratio;
-                sums.max_overlap_pair = p;
+            // The largest δ/(Ri + Rj): divide only when a new maximum is possible.
+            if overlap > sums.max_overlap_ratio * rs {
+                let ratio = overlap / rs;
+                if ratio > sums.max_overlap_ratio {
+                    sums.max_overlap_ratio = ratio;
+                    sums.max_overlap_pair = p;
+                }
             }
         }
         *force_i = f_sum;

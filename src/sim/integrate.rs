@@ -19,8 +19,9 @@ use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
 
-/// Particles per reduction chunk (fixed for thread-count-independent sums).
-pub const PARTICLE_CHUNK: usize = 1024;
+/// Particles per reduction chunk (fixed for thread-count-independent sums). Small enough
+/// that an idle thread can steal work from one that the shared machine preempted.
+pub const PARTICLE_CHUNK: usize = 256;
 /// A particle moving more than this fraction of its radius in one step means the run has
 /// blown up (timestep too large for the stiffness, or an energy blow-up).
 pub const BLOWUP_STEP_FRACTION: f64 = 0.5;
