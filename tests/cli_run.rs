@@ -115,6 +115,21 @@ fn ci_sized_dense_shear_gives_published_rheology() {
     assert!((0.53..=0.62).contains(&f("phi")), "phi = {}", f("phi"));
     // Dense flow: a connected contact network, coordination between 2 and 6.
     assert!((2.0..6.0).contains(&f("coordination")));
+    // Without rattlers every kept grain has ≥ 2 contacts, so Z* ≥ 2; peeling grains of 0 or
+    // 1 contacts off a network with Z ≥ 2 cannot lower its mean, so Z* ≥ Z; and a dense flow
+    // keeps a backbone (rattler fraction below one half; ~10–30 % in sheared frictional
+    // spheres).
+    let (z, z_star, rattlers) = (
+        f("coordination"),
+        f("coordination_nonrattler"),
+        f("rattler_fraction"),
+    );
+    assert!(
+        z_star >= 2.0 && z_star >= z && z_star < 6.0,
+        "Z = {z}, Z* = {z_star}"
+    );
+    assert!(rattlers > 0.0 && rattlers < 0.5, "rattlers {rattlers}");
+    assert!(f("coordination_nonrattler_err") > 0.0);
     // Shear steps: strain / (γ̇ Δt) to within one step per sample.
     let steps = 6.0 / (f("shear_rate") * f("timestep"));
     assert!(

@@ -126,6 +126,8 @@ fn summary(scene: &Scene, r: &Rheology, run: &RunFigures) -> Value {
     put(&mut m, "Theta", r.theta);
     put(&mut m, "T", r.temperature);
     put(&mut m, "coordination", r.coordination);
+    put(&mut m, "coordination_nonrattler", r.coordination_nonrattler);
+    put(&mut m, "rattler_fraction", r.rattler_fraction);
     let rest = json!({
         "mu_definition": scene.resolved.friction.formula(),
         "mu_definitions": "mu_yy = -sigma_xy/sigma_yy (shear plane, the default mu); mu_p = -sigma_xy/p; mu_dev = |sigma'|/p; p = tr(sigma)/3",

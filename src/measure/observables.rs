@@ -32,9 +32,10 @@ impl FrictionDefinition {
 }
 
 /// Number of primitive observables per sample.
-pub const K: usize = 10;
+pub const K: usize = 12;
 /// Indices into a primitive vector: the symmetric total stress (contact + kinetic,
-/// compression positive), then φ, coordination, granular temperature, shear rate.
+/// compression positive), then φ, coordination, granular temperature, shear rate, the
+/// backbone coordination (rattlers excluded) and the rattler fraction.
 pub const SXX: usize = 0;
 pub const SYY: usize = 1;
 pub const SZZ: usize = 2;
@@ -45,6 +46,8 @@ pub const PHI: usize = 6;
 pub const COORD: usize = 7;
 pub const TEMP: usize = 8;
 pub const RATE: usize = 9;
+pub const COORD_BACKBONE: usize = 10;
+pub const RATTLERS: usize = 11;
 
 /// The grain properties the dimensionless numbers need.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,6 +74,8 @@ pub fn primitives(s: &Sample) -> [f64; K] {
         s.coordination,
         s.granular_temperature,
         s.shear_rate,
+        s.coordination_nonrattler,
+        s.rattler_fraction,
     ]
 }
 
@@ -98,6 +103,9 @@ pub struct Derived {
     pub theta: f64,
     pub solid_fraction: f64,
     pub coordination: f64,
+    /// Z* of the backbone, rattlers excluded (`sim::rattlers`), and the rattler fraction.
+    pub coordination_nonrattler: f64,
+    pub rattler_fraction: f64,
     /// T, m²/s².
     pub temperature: f64,
     /// γ̇, 1/s.
@@ -134,6 +142,8 @@ pub fn derive(m: &[f64; K], g: Grains) -> Derived {
         theta: g.density * m[TEMP] / pressure,
         solid_fraction: m[PHI],
         coordination: m[COORD],
+        coordination_nonrattler: m[COORD_BACKBONE],
+        rattler_fraction: m[RATTLERS],
         temperature: m[TEMP],
         shear_rate: m[RATE],
     }

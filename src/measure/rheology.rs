@@ -93,6 +93,9 @@ pub struct Rheology {
     pub theta: Estimate,
     pub solid_fraction: Estimate,
     pub coordination: Estimate,
+    /// Z* without rattlers, and the rattler fraction.
+    pub coordination_nonrattler: Estimate,
+    pub rattler_fraction: Estimate,
     pub temperature: Estimate,
     pub shear_rate: f64,
     /// Strain where averaging starts (given, or found by MSER-5).
@@ -246,6 +249,8 @@ pub fn analyse(
         theta: est(|d| d.theta),
         solid_fraction: est(|d| d.solid_fraction),
         coordination: est(|d| d.coordination),
+        coordination_nonrattler: est(|d| d.coordination_nonrattler),
+        rattler_fraction: est(|d| d.rattler_fraction),
         temperature: est(|d| d.temperature),
         shear_rate: whole.shear_rate,
         steady_strain: samples[start].strain,

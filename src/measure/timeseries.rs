@@ -6,7 +6,7 @@ use crate::sim::Sample;
 use std::fmt::Write as _;
 
 /// Column names, in order.
-pub const COLUMNS: [&str; 20] = [
+pub const COLUMNS: [&str; 22] = [
     "strain",
     "time",
     "mu",
@@ -27,6 +27,8 @@ pub const COLUMNS: [&str; 20] = [
     "Ly",
     "Lz",
     "mean_overlap",
+    "coordination_nonrattler",
+    "rattler_fraction",
 ];
 
 /// The CSV text of `samples`; `provenance` goes in the leading comment line.
@@ -58,6 +60,8 @@ pub fn to_csv(samples: &[Sample], g: Grains, provenance: &str) -> String {
             s.cell[1],
             s.cell[2],
             s.mean_overlap,
+            d.coordination_nonrattler,
+            d.rattler_fraction,
         ];
         let cells: Vec<String> = row.iter().map(|v| format!("{v:e}")).collect();
         out.push_str(&cells.join(","));

@@ -5,7 +5,7 @@
 //! the step stages), `params` (plain parameters), `contact` (the composed laws), `neighbour`
 //! (linked cells + Verlet list + history), `forces` (pair kernel), `loads` (per-particle totals), `integrate` (velocity
 //! Verlet), `cell` (Lees–Edwards geometry), `barostat` (stress control), `timestep`,
-//! `prepare` (insertion + compression), `packing` (save/load), `simulation` (the API).
+//! `prepare` (insertion + compression), `packing` (save/load), `rattlers` (backbone coordination), `simulation` (the API).
 
 pub mod barostat;
 pub mod cell;
@@ -19,6 +19,7 @@ pub mod params;
 pub mod pipeline;
 pub mod prepare;
 pub mod presets;
+pub mod rattlers;
 pub mod rng;
 pub mod simulation;
 pub mod timestep;

@@ -37,6 +37,11 @@ pub struct Sample {
     pub solid_fraction: f64,
     /// Mean number of contacts per particle (touching pairs ×2 / N).
     pub coordination: f64,
+    /// Coordination of the force-bearing backbone, rattlers (fewer than 2 contacts, removed
+    /// recursively) excluded: Z* = 2 C*/N* (see `rattlers`).
+    pub coordination_nonrattler: f64,
+    /// Fraction of the particles that are rattlers.
+    pub rattler_fraction: f64,
     /// Granular temperature T = ⟨|δv|²⟩/3 (unweighted mean over particles), m²/s².
     pub granular_temperature: f64,
     /// Imposed shear rate at this sample, 1/s.
@@ -288,11 +293,22 @@ impl Simulation {
         let c = &self.pipe.contact;
         let v = w.cell.volume();
         let n = w.len() as f64;
+        let touching: Vec<(u32, u32)> = self
+            .pipe
+            .list
+            .slots
+            .iter()
+            .filter(|s| s.touching)
+            .map(|s| (s.i, s.j))
+            .collect();
+        let backbone = super::rattlers::backbone(w.len(), &touching);
         let mut sample = Sample {
             strain: self.shear_strain,
             time: self.shear_time,
             solid_fraction: w.solid_fraction(),
             coordination: 2.0 * c.contacts / n,
+            coordination_nonrattler: backbone.coordination,
+            rattler_fraction: backbone.rattler_fraction,
             granular_temperature: kin.v2 / (3.0 * n),
             shear_rate: w.shear_rate,
             cell: w.cell.l,
