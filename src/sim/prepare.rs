@@ -23,8 +23,12 @@ use std::time::Instant;
 
 /// Solid fraction of the random insertion (well below random-sequential-addition jamming, 0.38).
 pub const INSERT_SOLID_FRACTION: f64 = 0.3;
-/// Random placements tried per particle before giving up.
+/// Random placements tried per particle before the cell is dilated (see `insert_random`).
 pub const INSERT_ATTEMPTS: usize = 10_000;
+/// Linear dilation of the cell when a particle finds no place (φ drops by 1 − 1/1.02³ ≈ 6 %).
+pub const INSERT_GROWTH: f64 = 1.02;
+/// Dilations allowed before the insertion gives up (1.02^50 ≈ 2.7: φ below 0.02).
+pub const INSERT_MAX_GROWTHS: usize = 50;
 /// Free-compression cap during pressure preparation, in units of √(P/ρs)/d.
 pub const PREP_RATE_CAP: f64 = 0.02;
 /// Relative pressure tolerance that ends pressure preparation.
@@ -166,6 +170,12 @@ pub fn validate(p: &SimParams) -> Result<(), SimError> {
 
 /// Diameters uniform in d(1 ± polydispersity), positions random without overlap at φ = 0.3,
 /// in a cell of the requested aspect ratio. Deterministic in `run.seed`.
+///
+/// Random sequential addition jams near φ = 0.38 in a large box, but in a small periodic box
+/// (N ≲ 200) the space left for the last, possibly largest, spheres fluctuates and can vanish
+/// before φ = 0.3. When a particle finds no place in `INSERT_ATTEMPTS` tries, the cell and
+/// every placed position are scaled up by `INSERT_GROWTH` (an affine dilation keeps all gaps
+/// open) and the particle tries again; the compression that follows removes the difference.
 pub fn insert_random(p: &SimParams) -> Result<World, SimError> {
     let mut rng = Rng::new(p.run.seed);
     let n = p.particles.count;
@@ -179,56 +189,108 @@ pub fn insert_random(p: &SimParams) -> Result<World, SimError> {
         .sum();
     let a = p.cell.aspect;
     let unit = (solid / INSERT_SOLID_FRACTION / (a[0] * a[1] * a[2])).cbrt();
-    let cell = LeesEdwardsCell {
+    let mut cell = LeesEdwardsCell {
         l: [a[0] * unit, a[1] * unit, a[2] * unit],
         offset: 0.0,
     };
     let r_max = radius.iter().cloned().fold(0.0, f64::max);
-    // A hash grid of cell width ≥ 2 R_max: overlaps can only be with the 27 neighbour cells.
-    let g: [usize; 3] =
-        std::array::from_fn(|k| ((cell.l[k] / (2.0 * r_max)).floor() as usize).max(1));
-    let gw: V3 = std::array::from_fn(|k| cell.l[k] / g[k] as f64);
-    let mut grid: Vec<Vec<u32>> = vec![Vec::new(); g[0] * g[1] * g[2]];
+    let mut grid = InsertGrid::new(&cell, r_max);
     let mut pos: Vec<V3> = Vec::with_capacity(n);
+    let mut growths = 0;
     for i in 0..n {
-        let mut placed = false;
-        for _ in 0..INSERT_ATTEMPTS {
-            let x: V3 = std::array::from_fn(|k| rng.uniform() * cell.l[k]);
-            let c: [usize; 3] = std::array::from_fn(|k| ((x[k] / gw[k]) as usize).min(g[k] - 1));
-            let mut free = true;
-            'search: for dz in 0..3usize.min(g[2]) {
-                for dy in 0..3usize.min(g[1]) {
-                    for dx in 0..3usize.min(g[0]) {
-                        let cc = [
-                            (c[0] + g[0] + dx - 1) % g[0],
-                            (c[1] + g[1] + dy - 1) % g[1],
-                            (c[2] + g[2] + dz - 1) % g[2],
-                        ];
-                        for &j in &grid[cc[0] + g[0] * (cc[1] + g[1] * cc[2])] {
-                            let dd = cell.min_image(sub(x, pos[j as usize]));
-                            let reach = radius[i] + radius[j as usize];
-                            if norm2(dd) < reach * reach {
-                                free = false;
-                                break 'search;
-                            }
+        loop {
+            if let Some(x) = place(&mut rng, &cell, &grid, &pos, &radius, i) {
+                grid.push(x, i);
+                pos.push(x);
+                break;
+            }
+            growths += 1;
+            if growths > INSERT_MAX_GROWTHS {
+                return Err(SimError::BadParams(format!(
+                    "could not insert particle {i} of particles.count = {n} without overlap, even at φ = {:.3}",
+                    solid / cell.volume()
+                )));
+            }
+            for k in 0..3 {
+                cell.l[k] *= INSERT_GROWTH;
+            }
+            for x in pos.iter_mut() {
+                *x = scale(*x, INSERT_GROWTH);
+            }
+            grid = InsertGrid::new(&cell, r_max);
+            for (k, &x) in pos.iter().enumerate() {
+                grid.push(x, k);
+            }
+        }
+    }
+    Ok(World::new(cell, pos, radius, p.particles.density))
+}
+
+/// A hash grid of cell width ≥ 2 R_max for the insertion: an overlap can only be with a
+/// sphere of the 27 surrounding cells.
+struct InsertGrid {
+    g: [usize; 3],
+    gw: V3,
+    items: Vec<Vec<u32>>,
+}
+
+impl InsertGrid {
+    fn new(cell: &LeesEdwardsCell, r_max: f64) -> InsertGrid {
+        let g: [usize; 3] =
+            std::array::from_fn(|k| ((cell.l[k] / (2.0 * r_max)).floor() as usize).max(1));
+        InsertGrid {
+            g,
+            gw: std::array::from_fn(|k| cell.l[k] / g[k] as f64),
+            items: vec![Vec::new(); g[0] * g[1] * g[2]],
+        }
+    }
+    fn coord(&self, x: V3) -> [usize; 3] {
+        std::array::from_fn(|k| ((x[k] / self.gw[k]) as usize).min(self.g[k] - 1))
+    }
+    fn index(&self, c: [usize; 3]) -> usize {
+        c[0] + self.g[0] * (c[1] + self.g[1] * c[2])
+    }
+    fn push(&mut self, x: V3, i: usize) {
+        let c = self.index(self.coord(x));
+        self.items[c].push(i as u32);
+    }
+}
+
+/// A random position for particle i that overlaps none of the placed ones, if one is found
+/// in `INSERT_ATTEMPTS` tries.
+fn place(
+    rng: &mut Rng,
+    cell: &LeesEdwardsCell,
+    grid: &InsertGrid,
+    pos: &[V3],
+    radius: &[f64],
+    i: usize,
+) -> Option<V3> {
+    let g = grid.g;
+    'attempt: for _ in 0..INSERT_ATTEMPTS {
+        let x: V3 = std::array::from_fn(|k| rng.uniform() * cell.l[k]);
+        let c = grid.coord(x);
+        for dz in 0..3usize.min(g[2]) {
+            for dy in 0..3usize.min(g[1]) {
+                for dx in 0..3usize.min(g[0]) {
+                    let cc = [
+                        (c[0] + g[0] + dx - 1) % g[0],
+                        (c[1] + g[1] + dy - 1) % g[1],
+                        (c[2] + g[2] + dz - 1) % g[2],
+                    ];
+                    for &j in &grid.items[grid.index(cc)] {
+                        let dd = cell.min_image(sub(x, pos[j as usize]));
+                        let reach = radius[i] + radius[j as usize];
+                        if norm2(dd) < reach * reach {
+                            continue 'attempt;
                         }
                     }
                 }
             }
-            if free {
-                grid[c[0] + g[0] * (c[1] + g[1] * c[2])].push(i as u32);
-                pos.push(x);
-                placed = true;
-                break;
-            }
         }
-        if !placed {
-            return Err(SimError::BadParams(format!(
-                "could not insert particle {i} of particles.count = {n} without overlap at φ = {INSERT_SOLID_FRACTION}"
-            )));
-        }
+        return Some(x);
     }
-    Ok(World::new(cell, pos, radius, p.particles.density))
+    None
 }
 
 /// Kinetic energy per particle at the last step, J.
