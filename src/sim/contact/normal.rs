@@ -85,6 +85,8 @@ pub struct HertzMindlin {
     pub g_star: f64,
     /// −2√(5/6)·β ≥ 0.
     pub damp_coef: f64,
+    /// √(St/Sn) = √(4G*/E*): γt = γn·√(St/Sn), one square root per contact fewer.
+    pub tangential_damping_factor: f64,
 }
 
 impl HertzMindlin {
@@ -93,10 +95,13 @@ impl HertzMindlin {
         let g = youngs_modulus / (2.0 * (1.0 + nu));
         let l = restitution.ln();
         let beta = l / (l * l + std::f64::consts::PI.powi(2)).sqrt();
+        let e_star = youngs_modulus / (2.0 * (1.0 - nu * nu));
+        let g_star = g / (2.0 * (2.0 - nu));
         HertzMindlin {
-            e_star: youngs_modulus / (2.0 * (1.0 - nu * nu)),
-            g_star: g / (2.0 * (2.0 - nu)),
+            e_star,
+            g_star,
             damp_coef: -2.0 * (5.0f64 / 6.0).sqrt() * beta,
+            tangential_damping_factor: (4.0 * g_star / e_star).sqrt(),
         }
     }
     /// Elastic Hertz collision time at impact velocity v (Johnson 1985, §11.4):
@@ -113,7 +118,8 @@ impl NormalLaw for HertzMindlin {
         let sn = 2.0 * self.e_star * root;
         let st = 8.0 * self.g_star * root;
         let gamma_n = self.damp_coef * (sn * m_eff).sqrt();
-        let gamma_t = self.damp_coef * (st * m_eff).sqrt();
+        // γt = −2√(5/6) β √(St m*) = γn √(St/Sn), St/Sn = 4G*/E* at every overlap.
+        let gamma_t = gamma_n * self.tangential_damping_factor;
         // Elastic energy ∫ Fn dδ = (8/15) E* √R* δ^{5/2} = (4/15) Sn δ².
         NormalResponse {
             force: (2.0 / 3.0) * sn * overlap - gamma_n * vn,
@@ -135,6 +141,16 @@ mod tests {
             let back = (-std::f64::consts::PI * z / (1.0 - z * z).sqrt()).exp();
             assert!((back - e).abs() < 1e-14, "e {e} back {back}");
         }
+    }
+    #[test]
+    fn hertz_tangential_damping_is_tsuji_from_the_tangential_stiffness() {
+        // γt = −2√(5/6) β √(St m*) with St = 8 G* √(R* δ) (Tsuji et al. 1992).
+        let h = HertzMindlin::new(5e7, 0.24, 0.5);
+        let (r, d, m): (f64, f64, f64) = (2.5e-4, 1e-6, 1.3e-6);
+        let st = 8.0 * h.g_star * (r * d).sqrt();
+        let expect = h.damp_coef * (st * m).sqrt();
+        let got = h.respond(d, 0.0, m, r).gamma_t;
+        assert!((got / expect - 1.0).abs() < 1e-14, "{got} vs {expect}");
     }
     #[test]
     fn hertz_force_is_four_thirds_e_star_sqrt_r_delta_three_halves() {
