@@ -6,7 +6,9 @@
 # (1 thread / 1 rank, then 2 threads / 2 MPI ranks). Needs `lmp` (apt-get install lammps;
 # mpirun from openmpi-bin for 2 ranks). Usage: peers/lammps/compare.sh [WORK_DIR]
 # Environment: PHIS (default "0.58 0.60"), STRAIN (default: the scene's 10), SPEED_STRAIN
-# (default 0.3), NICE (default 10). Each φ costs ~3 min of rheocal and ~6 min of LAMMPS.
+# (default 0.3), NICE (default 10). Each φ costs ~3 min of rheocal and ~6 min of LAMMPS on
+# an idle core. A run whose output is already in WORK_DIR is reused (delete the folder to
+# start afresh), so an interrupted comparison resumes where it stopped.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -39,8 +41,10 @@ first=""
 for phi in $phis; do
     dir=$work/phi$phi
     scene_for "$dir" "$phi" "${STRAIN:-10.0}"
-    echo "== phi $phi: rheocal (1 thread)" >&2
-    run "$rheocal" run "$dir/scene.toml" --out "$dir/ours" --threads 1 --quiet >&2
+    if [ ! -f "$dir/ours/summary.json" ]; then
+        echo "== phi $phi: rheocal (1 thread)" >&2
+        run "$rheocal" run "$dir/scene.toml" --out "$dir/ours" --threads 1 --quiet >&2
+    fi
     # shellcheck disable=SC2207
     vars=($("$peer" export "$dir/scene.toml" "$dir/packing.json" "$dir/packing.data"))
     if [ -z "$first" ]; then
@@ -48,9 +52,11 @@ for phi in $phis; do
         e=$(lmp -log none -echo none -in "$here/in.collision" "${vars[@]}" | sed -n 's/^restitution //p')
         echo "LAMMPS binary collision with the exported law: restitution $e (scene: $(sed -n 's/^restitution = \([0-9.]*\).*/\1/p' "$here/shear_phi.toml"))"
     fi
-    echo "== phi $phi: LAMMPS (1 rank)" >&2
-    run lmp -echo none -screen none -log "$dir/lammps.log" -in "$here/in.shear" "${vars[@]}" \
-        -var out "$dir/lammps.series"
+    if ! grep -q "^Loop time of" "$dir/lammps.log" 2>/dev/null; then
+        echo "== phi $phi: LAMMPS (1 rank)" >&2
+        run lmp -echo none -screen none -log "$dir/lammps.log" -in "$here/in.shear" "${vars[@]}" \
+            -var out "$dir/lammps.series"
+    fi
     "$peer" table "$dir/scene.toml" "$dir/ours/summary.json" "$dir/lammps.series" "$dir/lammps.log"
 done
 
@@ -60,9 +66,10 @@ scene_for "$dir" "$first" "$speed_strain" "$work/phi$first/packing.json"
 vars=($("$peer" export "$dir/scene.toml" "$work/phi$first/packing.json" "$dir/packing.data"))
 mpi=()
 command -v mpirun >/dev/null && mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
-echo "speed at phi $first, N from the scene, strain $speed_strain (particle-steps/s):"
+echo "speed at phi $first, N from the scene, strain $speed_strain (particle-steps/s; load average $(cut -d" " -f1 /proc/loadavg)):"
 for n in 1 2; do
-    "$rheocal" run "$dir/scene.toml" --out "$dir/ours$n" --threads "$n" --quiet >/dev/null
+    # (The estimator's warnings about this short window go to the log: only the speed counts.)
+    "$rheocal" run "$dir/scene.toml" --out "$dir/ours$n" --threads "$n" --quiet >"$dir/ours$n.log" 2>&1
     ours=$(sed -n 's/.*"particle_steps_per_s": \([0-9.e+-]*\).*/\1/p' "$dir/ours$n/summary.json")
     if [ "$n" = 1 ]; then
         lmp -echo none -screen none -log "$dir/lammps$n.log" -in "$here/in.shear" "${vars[@]}" -var out "$dir/lammps$n.series"
