@@ -153,7 +153,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     w: &World,
     rows: &[u32],
     slots: &mut [PairSlot],
-    mut roll: Option<&mut [RollSlot]>,
+    roll: Option<&mut [RollSlot]>,
     out: RowLoads,
     dt: f64,
 ) -> ContactSums {
@@ -176,29 +176,46 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             && inv_mass.len() == n_particles
     );
     out.reactions.clear();
-    let base = rows[out.first] as usize;
+    // Each row takes its slots off the front of the chunk's (no per-pair index check).
+    let mut rest = slots;
+    let mut rest_roll: &mut [RollSlot] = roll.unwrap_or(&mut []);
     for (row, (force_i, torque_i)) in out.force.iter_mut().zip(out.torque.iter_mut()).enumerate() {
         let i = out.first + row;
+        assert!(i < n_particles);
+        let first_pair = rows[i] as usize;
+        let len = rows[i + 1] as usize - first_pair;
+        let (row_slots, tail) = std::mem::take(&mut rest).split_at_mut(len);
+        rest = tail;
+        let (row_roll, tail_roll) =
+            std::mem::take(&mut rest_roll).split_at_mut(if L::ROLLING { len } else { 0 });
+        rest_roll = tail_roll;
+        // What the row's pairs share about particle i.
+        let (pos_i, ri, vel_i, vel_pred_i, wi, imi) = (
+            pos[i],
+            radius[i],
+            vel[i],
+            vel_pred[i],
+            omega[i],
+            inv_mass[i],
+        );
         let mut f_sum = [0.0; 3];
         let mut t_sum = [0.0; 3];
-        for p in rows[i] as usize..rows[i + 1] as usize {
-            let k = p - base;
-            let s = &mut slots[k];
+        for (q, s) in row_slots.iter_mut().enumerate() {
             let j = s.j as usize;
-            assert!(i < n_particles && j < n_particles);
-            // SAFETY: i, j < n_particles, the common length of every per-particle array
-            // (asserted above; the optimiser hoists neither check, but both are one compare per
-            // pair against fourteen indexed loads).
+            assert!(j < n_particles);
+            // SAFETY: j < n_particles, the common length of every per-particle array
+            // (asserted above; one compare per pair against seven indexed loads).
             let at = |v: &[V3], k: usize| unsafe { *v.get_unchecked(k) };
             let at1 = |v: &[f64], k: usize| unsafe { *v.get_unchecked(k) };
-            let l = w.cell.min_image(sub(at(pos, i), at(pos, j)));
+            let l = w.cell.min_image(sub(pos_i, at(pos, j)));
             let r2 = norm2(l);
-            let (ri, rj) = (at1(radius, i), at1(radius, j));
+            let rj = at1(radius, j);
             let rs = ri + rj;
             let mut dummy = [0.0; 3];
-            let hist_r = match roll.as_mut() {
-                Some(r) => &mut r[k].torque,
-                None => &mut dummy,
+            let hist_r = if L::ROLLING {
+                &mut row_roll[q].torque
+            } else {
+                &mut dummy
             };
             // Species only matter to a cohesive law (a dry kernel never reads them).
             let species = if L::COHESIVE {
@@ -227,17 +244,17 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             let r = r2.sqrt();
             let n = scale(l, 1.0 / r);
             let overlap = rs - r;
-            let (wi, wj) = (at(omega, i), at(omega, j));
+            let wj = at(omega, j);
             // Contact-point relative velocity (half step): peculiar difference + streaming
             // γ̇ l_y ex − (Ri ωi + Rj ωj) × n; the normal part from the predicted full-step
             // velocities.
-            let mut v_rel = sub(at(vel, i), at(vel, j));
+            let mut v_rel = sub(vel_i, at(vel, j));
             v_rel[0] += shear * l[1];
             let v_rel = sub(v_rel, cross(axpy(scale(wi, ri), rj, wj), n));
-            let mut v_pred = sub(at(vel_pred, i), at(vel_pred, j));
+            let mut v_pred = sub(vel_pred_i, at(vel_pred, j));
             v_pred[0] += shear * l[1];
             let vn = dot(v_pred, n);
-            let (imi, imj) = (at1(inv_mass, i), at1(inv_mass, j));
+            let imj = at1(inv_mass, j);
             let kin = PairKinematics {
                 n,
                 overlap,
@@ -270,9 +287,9 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 }
                 sums.elastic_energy += resp.elastic_energy;
             } else {
-                for a in 0..3 {
-                    sums.fl[a][a] += resp.force[a] * l[a];
-                }
+                sums.fl[0][0] += resp.force[0] * l[0];
+                sums.fl[1][1] += resp.force[1] * l[1];
+                sums.fl[2][2] += resp.force[2] * l[2];
             }
             sums.contacts += 1.0;
             if FULL {
@@ -285,7 +302,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 let ratio = overlap / rs;
                 if ratio > sums.max_overlap_ratio {
                     sums.max_overlap_ratio = ratio;
-                    sums.max_overlap_pair = p;
+                    sums.max_overlap_pair = first_pair + q;
                 }
             }
         }
