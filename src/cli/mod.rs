@@ -10,6 +10,7 @@ pub mod fit;
 pub mod merge;
 pub mod plan;
 pub mod run;
+pub mod run_walls;
 pub mod sweep;
 
 pub use error::CliError;

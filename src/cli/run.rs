@@ -1,7 +1,8 @@
 //! `rheocal run SCENE.toml --out DIR`: prepare, shear, measure; writes `DIR/summary.json`
 //! (the steady rheology with error bars, timings and provenance), `DIR/timeseries.csv`,
 //! `DIR/timeseries.svg` and `DIR/pressure.svg` (the series with the averaged window shaded)
-//! and `DIR/scene.resolved.json` (the parameters actually run, defaults included).
+//! and `DIR/scene.resolved.json` (the parameters actually run, defaults included). A
+//! wall-shear scene also writes its coarse-grained profiles and wall figures (`run_walls`).
 
 use super::CliError;
 use rheocal::measure::observables::{derive, primitives};
@@ -103,7 +104,7 @@ impl Progress {
     }
 }
 
-fn put(map: &mut Map<String, Value>, name: &str, e: Estimate) {
+pub fn put(map: &mut Map<String, Value>, name: &str, e: Estimate) {
     map.insert(name.into(), json!(e.value));
     map.insert(format!("{name}_err"), json!(e.err));
 }
@@ -207,6 +208,17 @@ fn plots(
     .map_err(fail)
 }
 
+/// The provenance line of a run's CSV files: version, scene hash, seed and scene file.
+pub fn provenance(scene: &Scene) -> String {
+    format!(
+        "rheocal {} scene_hash {} seed {} scene {}",
+        env!("CARGO_PKG_VERSION"),
+        scene.hash,
+        scene.params().run.seed,
+        scene.file
+    )
+}
+
 /// Run `scene`, write its outputs into `out`, return the summary object.
 pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliError> {
     std::fs::create_dir_all(out)
@@ -243,24 +255,37 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
         terminal: std::io::stderr().is_terminal(),
         quiet,
     };
-    let report = sim
-        .run_shear(p.run.strain, p.run.sample_strain, &mut |s| {
+    let mut recorder = None;
+    let report = match sim.wall_layout() {
+        Some(lay) => {
+            let (mut rec, snapshots) = super::run_walls::recorder(scene, &lay, sim.world());
+            let rec_cell = std::cell::RefCell::new(&mut rec);
+            let r = sim.run_wall_shear(
+                p.run.strain,
+                p.run.sample_strain,
+                snapshots,
+                &mut |w, l| rec_cell.borrow_mut().snapshot(w, l, &lay),
+                &mut |s| {
+                    progress.tick(s.strain);
+                    samples.push(s.clone());
+                    rec_cell.borrow_mut().close_sample(s.strain);
+                },
+            );
+            recorder = Some((rec, lay));
+            r
+        }
+        None => sim.run_shear(p.run.strain, p.run.sample_strain, &mut |s| {
             progress.tick(s.strain);
             samples.push(s.clone());
-        })
-        .map_err(sim_error)?;
+        }),
+    }
+    .map_err(sim_error)?;
     progress.done();
     let grains = Grains {
         diameter: p.particles.diameter,
         density: p.particles.density,
     };
-    let provenance = format!(
-        "rheocal {} scene_hash {} seed {} scene {}",
-        env!("CARGO_PKG_VERSION"),
-        scene.hash,
-        p.run.seed,
-        scene.file
-    );
+    let provenance = provenance(scene);
     write_atomic(
         &out.join("timeseries.csv"),
         &timeseries::to_csv(&samples, grains, &provenance),
@@ -272,7 +297,9 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
             out.join("timeseries.csv").display()
         ))
     })?;
-    if let Target::Pressure(target) = p.control.target {
+    // A walled cell's layer stress is not the imposed one under gravity: the wall figures
+    // (`run_walls`) report the load on each wall instead.
+    if let (Target::Pressure(target), None) = (p.control.target, &recorder) {
         rheology
             .warnings
             .extend(pressure_warning(&rheology, target));
@@ -287,7 +314,10 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
         collision_time: sim.collision_time(),
     };
     plots(out, scene, &samples, grains, &rheology)?;
-    let s = summary(scene, &rheology, &figures);
+    let mut s = summary(scene, &rheology, &figures);
+    if let (Some((rec, lay)), Value::Object(m)) = (&recorder, &mut s) {
+        super::run_walls::write_outputs(out, scene, &samples, rec, lay, &rheology, m)?;
+    }
     write_atomic(&out.join("summary.json"), &format!("{s:#}\n"))?;
     for w in &rheology.warnings {
         eprintln!("warning: {}: {w}", scene.file);

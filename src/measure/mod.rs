@@ -20,6 +20,8 @@
 //!   Example: samples every 0.01 strain and τ_int = 10 samples give a decorrelation strain
 //!   of 0.2, blocks of 1.0 strain, and a 20-strain steady window gives 20 blocks.
 //! * **Time series** (`timeseries`): the per-sample values as CSV.
+//! * **Wall-shear cells** (`wall_profiles`): coarse-grained profiles (`profile`, `cg_kernel`)
+//!   per sample, averaged over the steady window; granular flux and wall stresses.
 
 pub mod autocorr;
 pub mod blocks;
@@ -29,6 +31,7 @@ pub mod profile;
 pub mod rheology;
 pub mod steady;
 pub mod timeseries;
+pub mod wall_profiles;
 
 pub use observables::{FrictionDefinition, Grains};
 pub use rheology::{analyse, pressure_warning, Estimate, Rheology};

@@ -7,6 +7,8 @@
 //! The y axis is periodic (images of the kernel are summed: the Lees–Edwards cell) or bounded
 //! (wall cells: the kernel mass past the ends is lost, as in any wall-bounded CG). Velocities are
 //! the world's (peculiar in a sheared periodic cell; the streaming γ̇ y is added to `vx`).
+//! In a walled cell the wall particles add no mass, momentum or volume, but their contacts
+//! with grains are spread like any other (the stress carried into the walls).
 
 use super::cg_kernel::Kernel;
 use crate::sim::neighbour::PairList;
@@ -135,6 +137,10 @@ impl Profile {
         let mut p = Profile::empty(grid, w.shear_rate);
         let area = w.cell.l[0] * w.cell.l[2];
         for i in 0..w.len() {
+            // Wall particles carry no mass or volume of the material (their contacts count).
+            if !w.is_grain(i) {
+                continue;
+            }
             let m = 1.0 / w.inv_mass[i];
             let vol = 4.0 / 3.0 * std::f64::consts::PI * w.radius[i].powi(3);
             let v = w.vel[i];
@@ -155,6 +161,9 @@ impl Profile {
                 continue;
             }
             let (i, j) = (s.i as usize, s.j as usize);
+            if !w.is_grain(i) && !w.is_grain(j) {
+                continue;
+            }
             let l = w.cell.min_image(sub(w.pos[i], w.pos[j]));
             let f = s.force;
             spread_segment(k, &grid, w.pos[j][1], l[1], |b, psi| {

@@ -1,6 +1,6 @@
 //! The scene file as written: serde structs mirroring the TOML sections one to one
 //! (`[particles]`, `[contact]`, `[cell]`, `[control]`, `[run]`, `[measure]`, `[fluid]`,
-//! `[lubrication]`), unknown keys denied.
+//! `[lubrication]`, `[cohesion]`, `[gravity]`, `[profiles]`), unknown keys denied.
 //! Nothing is checked or resolved here beyond the types; `validate` turns a `SceneConfig`
 //! into the engine's plain `SimParams`.
 
@@ -30,6 +30,45 @@ pub struct SceneConfig {
     /// Optional: cohesion between grains (`scene::cohesion`).
     #[serde(default)]
     pub cohesion: Option<super::cohesion::CohesionConfig>,
+    /// Optional: a body force on the grains (wall-shear cells only).
+    #[serde(default)]
+    pub gravity: Option<GravityConfig>,
+    /// Optional: coarse-grained profiles along y (wall-shear cells only).
+    #[serde(default)]
+    pub profiles: Option<ProfilesConfig>,
+}
+
+/// `[gravity]`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GravityConfig {
+    /// Acceleration g, m/s² (e.g. [0, −9.81, 0]).
+    pub vector: [f64; 3],
+}
+
+/// `profiles.kernel`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum KernelName {
+    #[default]
+    Gaussian,
+    Lucy,
+}
+
+/// `[profiles]`: coarse-graining of the wall-shear cell (`measure::profile`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProfilesConfig {
+    #[serde(default)]
+    pub kernel: KernelName,
+    /// Kernel width in mean diameters (Gaussian: standard deviation; Lucy: cutoff).
+    pub width: Option<f64>,
+    /// Bins per mean diameter along y.
+    pub bins_per_diameter: Option<f64>,
+    /// Number of per-time profile files over the run (each averaged over its interval).
+    pub outputs: Option<usize>,
+    /// Coarse-graining snapshots per sample interval (averaged into the sample's profile).
+    pub snapshots_per_sample: Option<u64>,
 }
 
 /// `[fluid]`: the interstitial Newtonian fluid.
@@ -139,6 +178,7 @@ pub struct ContactConfig {
 pub enum CellKindName {
     #[default]
     PeriodicShear,
+    WallShear,
 }
 
 /// `[cell]`.
@@ -147,8 +187,16 @@ pub enum CellKindName {
 pub struct CellConfig {
     #[serde(default)]
     pub kind: CellKindName,
-    /// Edge ratios Lx : Ly : Lz; a cube when absent.
+    /// Edge ratios Lx : Ly : Lz; a cube when absent (periodic-shear).
     pub aspect: Option<[f64; 3]>,
+    /// wall-shear: gap between the walls' inner surfaces, in mean diameters.
+    pub gap: Option<f64>,
+    /// wall-shear: diameter of the glued wall particles, m (default twice the mean diameter).
+    pub wall_particle_diameter: Option<f64>,
+    /// wall-shear: centre spacing of the wall particles, m (default their diameter).
+    pub wall_spacing: Option<f64>,
+    /// wall-shear: edges Lx, Lz in mean diameters (default [10, 10]).
+    pub size_xz: Option<[f64; 2]>,
 }
 
 /// `[control]`: one of shear_rate / inertial_number / viscous_number, one of pressure /
@@ -168,6 +216,10 @@ pub struct ControlConfig {
     pub solid_fraction: Option<f64>,
     /// Gain of the cell-height controller (with `pressure` only).
     pub pressure_gain: Option<f64>,
+    /// wall-shear: velocity of the top wall along x, m/s.
+    pub wall_velocity: Option<f64>,
+    /// wall-shear: force along x on each top-wall particle, N.
+    pub wall_force: Option<f64>,
 }
 
 /// `run.steady_strain`: a strain, or `"auto"` for automatic detection.

@@ -17,6 +17,7 @@ pub mod suggest;
 pub mod suspension;
 pub mod sweep;
 pub mod validate;
+pub mod wall_shear;
 
 pub use config::SceneConfig;
 pub use error::SceneError;

@@ -3,8 +3,9 @@
 //! `stiffness_ratio` → `kn`), and physically inconsistent scenes refused before any step.
 
 use super::checks::{check, Range};
-use super::config::{ContactModelName, SceneConfig, SteadyStrain};
+use super::config::{CellKindName, ContactModelName, SceneConfig, SteadyStrain};
 use super::suspension::{self, FluidParams};
+use super::wall_shear::{self, ProfileSettings};
 use crate::measure::FrictionDefinition;
 use crate::sim::{
     CellKind, CellParams, ContactParams, ControlParams, ElasticModel, ParticleParams, RunParams,
@@ -71,6 +72,8 @@ pub struct Resolved {
     pub viscous_number: Option<f64>,
     /// The interstitial fluid, when the scene has `[fluid]`.
     pub fluid: Option<FluidParams>,
+    /// Coarse-grained profiles to write (wall-shear scenes with `[profiles]`).
+    pub profiles: Option<ProfileSettings>,
     /// Legal but doubtful choices, one line each (printed on stderr by the CLI).
     pub warnings: Vec<String>,
 }
@@ -410,13 +413,21 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
     let particles = particles(cfg)?;
     let fluid = suspension::fluid(cfg.fluid.as_ref())?;
     let lubrication = suspension::lubrication(cfg.lubrication.as_ref(), fluid.as_ref())?;
-    let (control, inertial_number) = control(cfg, &particles, fluid.as_ref(), &mut warnings)?;
+    let walled = cfg.cell.kind == CellKindName::WallShear;
+    let (cell, control, inertial_number) = if walled {
+        let (cell, control) = wall_shear::resolve(cfg, &particles)?;
+        (cell, control, None)
+    } else {
+        wall_shear::refuse_wall_keys(cfg)?;
+        let (control, inertial) = control(cfg, &particles, fluid.as_ref(), &mut warnings)?;
+        (cell(cfg, &particles, control.target)?, control, inertial)
+    };
     let pressure = match control.target {
         Target::Pressure(p) => Some(p),
         Target::SolidFraction(_) => None,
     };
     let (contact, stiffness_ratio) = contact(cfg, pressure, particles.diameter)?;
-    let cell = cell(cfg, &particles, control.target)?;
+    let profiles = wall_shear::profiles(cfg, particles.diameter)?;
     let (run, checkpoint_strain) = run(cfg, base_dir, &mut warnings)?;
     if lubrication.is_some() {
         // The lubrication units and the Maxwell element exist (`sim::contact::lubrication`,
@@ -441,6 +452,7 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         inertial_number,
         viscous_number: cfg.control.viscous_number,
         fluid,
+        profiles,
         warnings,
     })
 }

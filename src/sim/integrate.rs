@@ -13,10 +13,14 @@
 //! dv'/dt = F/m − γ̇ v'_y ex (the SLLOD equation, which is exact Newton for simple shear at
 //! constant γ̇); positions stream with v' + γ̇ y ex and wrap through the LE faces.
 //! Rotation of spheres: dω/dt = T/I, I = (2/5) m R² = m d²/10.
+//!
+//! Walled cells (`walls`): particles glued to a wall take the wall's rigid velocity (the top
+//! wall's is set by the pipeline's wall stage each step), do not spin and do not enter the
+//! kinetic sums; grains feel the body acceleration g besides F/m.
 
 use super::neighbour::PairList;
 use super::vec3::*;
-use super::world::World;
+use super::world::{World, GRAIN, TOP_WALL};
 use rayon::prelude::*;
 
 /// Particles per reduction chunk (fixed for thread-count-independent sums). Small enough
@@ -119,7 +123,9 @@ fn accel(f: V3, inv_m: f64, v: V3, shear: f64) -> V3 {
     a
 }
 
-/// The fused gather–kick–drift pass; returns the kinetic sums at the full step t.
+/// The fused gather–kick–drift pass; returns the kinetic sums at the full step t. A cell with
+/// walls takes its own compiled variant (wall particles moved rigidly, gravity on the grains);
+/// the periodic cells keep the plain loop.
 pub fn advance(
     w: &mut World,
     list: &PairList,
@@ -127,7 +133,38 @@ pub fn advance(
     partial: &mut Vec<KineticSums>,
     dt: f64,
 ) -> KineticSums {
+    match w.walls {
+        None => advance_with::<false>(w, list, disp, partial, dt),
+        Some(_) => advance_with::<true>(w, list, disp, partial, dt),
+    }
+}
+
+/// Acceleration of a grain: `accel` plus the body acceleration g of a walled cell.
+#[inline(always)]
+fn accel_g<const WALLS: bool>(f: V3, inv_m: f64, v: V3, shear: f64, g: V3) -> V3 {
+    let a = accel(f, inv_m, v, shear);
+    if WALLS {
+        add(a, g)
+    } else {
+        a
+    }
+}
+
+fn advance_with<const WALLS: bool>(
+    w: &mut World,
+    list: &PairList,
+    disp: &mut [V3],
+    partial: &mut Vec<KineticSums>,
+    dt: f64,
+) -> KineticSums {
     let n = w.len();
+    let motion = w.walls.unwrap_or_default();
+    let g = motion.gravity;
+    let kind = &w.kind[..];
+    assert!(
+        !WALLS || kind.len() == n,
+        "a walled world has a kind per particle"
+    );
     let chunks = n.div_ceil(PARTICLE_CHUNK);
     partial.resize(chunks, KineticSums::empty());
     let shear = w.shear_rate;
@@ -151,10 +188,28 @@ pub fn advance(
             let mut s = KineticSums::empty();
             for k in 0..pos.len() {
                 let i = c * PARTICLE_CHUNK + k;
+                if WALLS && kind[i] != GRAIN {
+                    // Glued wall particle: the rigid wall velocity, no spin (`walls`).
+                    let v = if kind[i] == TOP_WALL {
+                        motion.top_velocity
+                    } else {
+                        [0.0; 3]
+                    };
+                    vel[k] = v;
+                    vel_pred[k] = v;
+                    omega[k] = [0.0; 3];
+                    let step = scale(v, dt);
+                    let mut p = add(pos[k], step);
+                    cell.wrap(&mut p);
+                    pos[k] = p;
+                    disp[k] = add(disp[k], step);
+                    s.max_disp2 = s.max_disp2.max(norm2(disp[k]));
+                    continue;
+                }
                 let (f, t) = (force[i], torque[i]);
                 let (im, ii) = (inv_mass[i], inv_inertia[i]);
                 // v(t) from v(t − Δt/2); the SLLOD term uses the latest v'_y.
-                let v_full = axpy(vel[k], h, accel(f, im, vel[k], shear));
+                let v_full = axpy(vel[k], h, accel_g::<WALLS>(f, im, vel[k], shear, g));
                 let w_full = axpy(omega[k], h * ii, t);
                 // Only the normal kinetic stresses and the energy are needed each step (barostat,
                 // relaxation checks); the full tensor comes from `kinetic_now` at samples.
@@ -163,10 +218,10 @@ pub fn advance(
                     s.mvv[a][a] += m * v_full[a] * v_full[a];
                 }
                 s.rot_energy += 0.5 / ii * norm2(w_full);
-                let v_new = axpy(v_full, h, accel(f, im, v_full, shear));
+                let v_new = axpy(v_full, h, accel_g::<WALLS>(f, im, v_full, shear, g));
                 vel[k] = v_new;
                 omega[k] = axpy(w_full, h * ii, t);
-                vel_pred[k] = axpy(v_new, h, accel(f, im, v_new, shear));
+                vel_pred[k] = axpy(v_new, h, accel_g::<WALLS>(f, im, v_new, shear, g));
                 let mut p = pos[k];
                 let step = scale(v_new, dt);
                 p = add(p, step);
@@ -197,14 +252,19 @@ pub fn advance(
 /// The kinetic sums at the current full step, without advancing (for a sample on demand).
 pub fn kinetic_now(w: &World, list: &PairList, dt: f64) -> KineticSums {
     let h = 0.5 * dt;
+    let g = w.walls.map_or([0.0; 3], |m| m.gravity);
     let shear = w.shear_rate;
     let chunks: Vec<KineticSums> = (0..w.len().div_ceil(PARTICLE_CHUNK))
         .into_par_iter()
         .map(|c| {
             let mut s = KineticSums::empty();
             for i in c * PARTICLE_CHUNK..((c + 1) * PARTICLE_CHUNK).min(w.len()) {
+                if !w.is_grain(i) {
+                    continue;
+                }
                 let (f, t) = (list.loads.force[i], list.loads.torque[i]);
-                let v_full = axpy(w.vel[i], h, accel(f, w.inv_mass[i], w.vel[i], shear));
+                let a = add(accel(f, w.inv_mass[i], w.vel[i], shear), g);
+                let v_full = axpy(w.vel[i], h, a);
                 let w_full = axpy(w.omega[i], h * w.inv_inertia[i], t);
                 accumulate(
                     &mut s,

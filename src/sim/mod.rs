@@ -5,7 +5,9 @@
 //! the step stages), `params` (plain parameters), `contact` (the composed laws), `neighbour`
 //! (linked cells + Verlet list + history), `forces` (pair kernel), `loads` (per-particle totals), `integrate` (velocity
 //! Verlet), `cell` (Lees–Edwards geometry), `barostat` (stress control), `timestep`,
-//! `prepare` (insertion + compression), `packing` (save/load), `rattlers` (backbone coordination), `simulation` (the API).
+//! `prepare` (insertion + compression), `packing` (save/load), `rattlers` (backbone coordination), `simulation` (the API),
+//! `walls` (the wall-driven shear cell's geometry and wall drive), `wall_shear` (its
+//! preparation and shear run).
 
 pub mod barostat;
 pub mod cell;
@@ -24,6 +26,8 @@ pub mod rng;
 pub mod simulation;
 pub mod timestep;
 pub mod vec3;
+pub mod wall_shear;
+pub mod walls;
 pub mod world;
 
 pub use params::*;

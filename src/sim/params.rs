@@ -62,6 +62,44 @@ pub struct ContactParams {
 pub enum CellKind {
     /// Triply periodic box with Lees–Edwards shear: flow x, gradient y, vorticity z.
     PeriodicShear,
+    /// Planar shear between two rough walls of glued particles normal to y (periodic in x, z).
+    WallShear(WallShearParams),
+}
+
+/// How the top wall is driven along x.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum WallDrive {
+    /// Constant velocity, m/s.
+    Velocity(f64),
+    /// Constant force per wall particle, N (the top wall then moves as one rigid body).
+    Force(f64),
+}
+
+/// What holds the top wall in y.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum WallLoad {
+    /// Normal stress on the top wall, Pa (the wall moves in y as a rigid body under it).
+    Pressure(f64),
+    /// The top wall stays at the initial gap.
+    FixedGap,
+}
+
+/// The wall-driven planar shear cell (`sim::walls`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WallShearParams {
+    /// Gap between the inner surfaces of the walls (wall-particle tops), m: the initial gap
+    /// under a pressure, the gap kept otherwise.
+    pub gap: f64,
+    /// Edges Lx, Lz of the periodic directions, m (rounded to whole wall lattices).
+    pub size_xz: [f64; 2],
+    /// Diameter of the glued wall particles, m.
+    pub wall_diameter: f64,
+    /// Centre distance of neighbouring wall particles in their triangular lattice, m.
+    pub wall_spacing: f64,
+    pub drive: WallDrive,
+    pub load: WallLoad,
+    /// Body acceleration of the grains, m/s² (zero for none).
+    pub gravity: [f64; 3],
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -9,6 +9,7 @@ use super::integrate::{advance, KineticSums};
 use super::neighbour::PairList;
 use super::simulation::SimError;
 use super::vec3::V3;
+use super::walls::{drive_top_wall, WallControl, WallSums};
 use super::world::World;
 use std::time::Instant;
 
@@ -31,6 +32,8 @@ pub enum Control {
     Isotropic(Barostat),
     /// All three edges at a fixed true strain rate, 1/s (preparation at imposed volume).
     IsotropicRate(f64),
+    /// Fixed edges; the top wall of a walled cell driven by the wall stage (`walls`).
+    Walls(WallControl),
 }
 
 /// Wall-clock seconds spent in each stage.
@@ -62,6 +65,8 @@ pub struct Pipeline {
     resort_requested: bool,
     /// Moving average of the controlled stiffness, Pa (see `barostat`).
     smoothed_stiffness: f64,
+    /// Wall forces and motion since the last reset (walled cells only).
+    pub wall_sums: WallSums,
     pub times: StageTimes,
 }
 
@@ -80,6 +85,7 @@ impl Pipeline {
             smoothed_stiffness: 0.0,
             resort_requested: false,
             solid_volume: 0.0,
+            wall_sums: WallSums::default(),
             times: StageTimes::default(),
         }
     }
@@ -177,6 +183,11 @@ impl Pipeline {
     ) -> Result<(), SimError> {
         self.ensure_forces(law, w, dt)?;
         let t0 = Instant::now();
+        if let Control::Walls(ctl) = control {
+            let f = drive_top_wall(ctl, w, &self.list, dt)?;
+            let v = w.walls.map_or([0.0; 3], |m| m.top_velocity);
+            self.wall_sums.add(f, v, dt);
+        }
         let kin = advance(w, &self.list, &mut self.disp, &mut self.kinetic_partial, dt);
         self.kinetic = kin;
         if kin.bad != usize::MAX {
@@ -255,6 +266,7 @@ impl Pipeline {
                 [r; 3]
             }
             Control::IsotropicRate(r) => [r; 3],
+            Control::Walls(_) => [0.0; 3],
         }
     }
 }

@@ -168,6 +168,39 @@ pub fn validate(p: &SimParams) -> Result<(), SimError> {
     Ok(())
 }
 
+/// Radii of `particles.count` grains, diameters uniform in d(1 ± polydispersity).
+pub fn draw_radii(rng: &mut Rng, p: &SimParams) -> Vec<f64> {
+    let (d, w) = (p.particles.diameter, p.particles.polydispersity);
+    (0..p.particles.count)
+        .map(|_| 0.5 * d * (1.0 + w * (2.0 * rng.uniform() - 1.0)))
+        .collect()
+}
+
+/// Positions without overlap for spheres of `radius` in `cell`, y drawn in
+/// `[y_range[0], y_range[1])` (between the walls of a walled cell, the caller keeping the
+/// range a radius clear of each wall; no growth: the walls fix the cell).
+pub fn place_between(
+    rng: &mut Rng,
+    radius: &[f64],
+    cell: &LeesEdwardsCell,
+    y_range: [f64; 2],
+) -> Result<Vec<V3>, SimError> {
+    let r_max = radius.iter().cloned().fold(0.0, f64::max);
+    let mut grid = InsertGrid::new(cell, r_max);
+    let mut pos: Vec<V3> = Vec::with_capacity(radius.len());
+    for i in 0..radius.len() {
+        let x = place(rng, cell, y_range, &grid, &pos, radius, i).ok_or_else(|| {
+            SimError::BadParams(format!(
+                "could not insert particle {i} of particles.count = {} without overlap between the walls at φ = {INSERT_SOLID_FRACTION}",
+                radius.len()
+            ))
+        })?;
+        grid.push(x, i);
+        pos.push(x);
+    }
+    Ok(pos)
+}
+
 /// Diameters uniform in d(1 ± polydispersity), positions random without overlap at φ = 0.3,
 /// in a cell of the requested aspect ratio. Deterministic in `run.seed`.
 ///
@@ -179,10 +212,7 @@ pub fn validate(p: &SimParams) -> Result<(), SimError> {
 pub fn insert_random(p: &SimParams) -> Result<World, SimError> {
     let mut rng = Rng::new(p.run.seed);
     let n = p.particles.count;
-    let (d, w) = (p.particles.diameter, p.particles.polydispersity);
-    let radius: Vec<f64> = (0..n)
-        .map(|_| 0.5 * d * (1.0 + w * (2.0 * rng.uniform() - 1.0)))
-        .collect();
+    let radius = draw_radii(&mut rng, p);
     let solid: f64 = radius
         .iter()
         .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
@@ -199,7 +229,8 @@ pub fn insert_random(p: &SimParams) -> Result<World, SimError> {
     let mut growths = 0;
     for i in 0..n {
         loop {
-            if let Some(x) = place(&mut rng, &cell, &grid, &pos, &radius, i) {
+            let ys = [0.0, cell.l[1]];
+            if let Some(x) = place(&mut rng, &cell, ys, &grid, &pos, &radius, i) {
                 grid.push(x, i);
                 pos.push(x);
                 break;
@@ -257,10 +288,11 @@ impl InsertGrid {
 }
 
 /// A random position for particle i that overlaps none of the placed ones, if one is found
-/// in `INSERT_ATTEMPTS` tries.
+/// in `INSERT_ATTEMPTS` tries; y uniform in `y_range` (the whole cell: `[0, Ly]`).
 fn place(
     rng: &mut Rng,
     cell: &LeesEdwardsCell,
+    y_range: [f64; 2],
     grid: &InsertGrid,
     pos: &[V3],
     radius: &[f64],
@@ -268,7 +300,15 @@ fn place(
 ) -> Option<V3> {
     let g = grid.g;
     'attempt: for _ in 0..INSERT_ATTEMPTS {
-        let x: V3 = std::array::from_fn(|k| rng.uniform() * cell.l[k]);
+        // y = y0 + u (y1 − y0): exactly u Ly for the whole cell (adding 0 is exact).
+        let x: V3 = std::array::from_fn(|k| {
+            let u = rng.uniform();
+            if k == 1 {
+                y_range[0] + u * (y_range[1] - y_range[0])
+            } else {
+                u * cell.l[k]
+            }
+        });
         let c = grid.coord(x);
         for dz in 0..3usize.min(g[2]) {
             for dy in 0..3usize.min(g[1]) {

@@ -5,10 +5,12 @@ use super::barostat::Barostat;
 use super::contact::ContactModel;
 use super::integrate::kinetic_now;
 use super::packing::Packing;
-use super::params::{SimParams, Target};
+use super::params::{CellKind, SimParams, Target};
 use super::pipeline::{Control, Pipeline, StageTimes};
 use super::prepare::{insert_random, validate};
 use super::timestep::collision_time;
+use super::vec3::V3;
+use super::walls::WallLayout;
 use super::world::World;
 use crate::with_contact_law;
 use std::path::Path;
@@ -54,6 +56,13 @@ pub struct Sample {
     pub kinetic_energy: f64,
     /// Elastic energy stored in the normal springs, J.
     pub elastic_energy: f64,
+    /// Walled cells: mean contact force of the grains on the bottom and the top wall over the
+    /// interval since the previous sample, N (zero in periodic cells).
+    pub wall_force: [V3; 2],
+    /// Walled cells: mean x velocity of the top wall over that interval, m/s.
+    pub wall_velocity: f64,
+    /// Walled cells: the gap between the inner wall surfaces, m.
+    pub gap: f64,
 }
 
 impl Sample {
@@ -145,14 +154,22 @@ pub struct Simulation {
     pool: rayon::ThreadPool,
     pub(super) dt: f64,
     t_c: f64,
-    shear_time: f64,
-    shear_strain: f64,
+    pub(super) shear_time: f64,
+    pub(super) shear_strain: f64,
+    /// The walls of a wall-shear cell (`walls`); `None` for the periodic cell.
+    pub(super) walls: Option<WallLayout>,
 }
 
 impl Simulation {
     /// Build the world: draw diameters and insert particles at low φ (deterministic in the seed).
     pub fn new(params: &SimParams) -> Result<Simulation, SimError> {
         validate(params)?;
+        if let CellKind::WallShear(wp) = &params.cell.kind {
+            let (world, layout) = super::walls::insert_between_walls(params, wp)?;
+            let mut sim = Simulation::with_world(params, world)?;
+            sim.walls = Some(layout);
+            return Ok(sim);
+        }
         let world = insert_random(params)?;
         Simulation::with_world(params, world)
     }
@@ -175,6 +192,7 @@ impl Simulation {
             t_c: 0.0,
             shear_time: 0.0,
             shear_strain: 0.0,
+            walls: None,
         };
         sim.derive_timestep();
         Ok(sim)
@@ -261,6 +279,9 @@ impl Simulation {
 
     /// Isotropic compression to the target pressure or solid fraction.
     pub fn prepare(&mut self) -> Result<PrepReport, SimError> {
+        if self.walls.is_some() {
+            return super::wall_shear::prepare_walls(self);
+        }
         super::prepare::prepare(self)
     }
 

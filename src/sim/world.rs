@@ -7,6 +7,24 @@ use super::cell::LeesEdwardsCell;
 use super::vec3::V3;
 use serde::{Deserialize, Serialize};
 
+/// `World::kind` of a free grain, of a particle glued to the fixed bottom wall and of one
+/// glued to the driven top wall.
+pub const GRAIN: u8 = 0;
+pub const BOTTOM_WALL: u8 = 1;
+pub const TOP_WALL: u8 = 2;
+
+/// The rigid motion of the walls and the gravity acting on the grains.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct WallMotion {
+    /// Velocity of the top wall over the current half step, m/s (the bottom wall is at rest).
+    pub top_velocity: V3,
+    /// Body acceleration of the grains, m/s².
+    pub gravity: V3,
+    /// Centre planes of the bottom and the top wall, m.
+    pub bottom_y: f64,
+    pub top_y: f64,
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct World {
     pub cell: LeesEdwardsCell,
@@ -30,6 +48,13 @@ pub struct World {
     /// Species index of each particle (into the scene's species list; all 0 for one species).
     #[serde(default)]
     pub species: Vec<u8>,
+    /// What each particle is (`GRAIN`, `BOTTOM_WALL`, `TOP_WALL`); empty in a cell without
+    /// walls (every particle a grain, the integrator's plain path).
+    #[serde(default)]
+    pub kind: Vec<u8>,
+    /// Motion of the walls and the body force, when the cell has walls.
+    #[serde(default)]
+    pub walls: Option<WallMotion>,
     /// Simulated time, s, and steps taken.
     pub time: f64,
     pub steps: u64,
@@ -58,6 +83,8 @@ impl World {
             radius,
             id: (0..n as u32).collect(),
             species: vec![0; n],
+            kind: Vec::new(),
+            walls: None,
             pos,
             time: 0.0,
             steps: 0,
@@ -82,11 +109,18 @@ impl World {
     pub fn reset_predictions(&mut self) {
         self.vel_pred.clone_from(&self.vel);
     }
-    /// Solid volume of the spheres, m³.
+    /// Whether particle i is a free grain (not glued to a wall).
+    #[inline(always)]
+    pub fn is_grain(&self, i: usize) -> bool {
+        self.kind.get(i).is_none_or(|&k| k == GRAIN)
+    }
+    /// Solid volume of the grains (wall particles excluded), m³.
     pub fn solid_volume(&self) -> f64 {
         self.radius
             .iter()
-            .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+            .enumerate()
+            .filter(|(i, _)| self.is_grain(*i))
+            .map(|(_, r)| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
             .sum()
     }
     pub fn solid_fraction(&self) -> f64 {
@@ -108,6 +142,9 @@ impl World {
         apply(&mut self.id, order);
         if self.species.len() == order.len() {
             apply(&mut self.species, order);
+        }
+        if self.kind.len() == order.len() {
+            apply(&mut self.kind, order);
         }
     }
 }

@@ -1,0 +1,130 @@
+//! The wall-shear part of `rheocal run`: the profile recorder hung on the engine's sample
+//! hook, and the outputs it adds — `DIR/profile.csv` (the coarse-grained profile averaged over
+//! the steady window, rows between the inner wall surfaces), `DIR/profiles/profile_KKK.csv`
+//! (one per output interval of strain, listed in `DIR/profiles/index.csv`), and the summary
+//! keys `granular_flux`, `wall_velocity`, `wall_shear_stress`, `wall_normal_stress`,
+//! `bottom_normal_stress` and `gap` (each with its `_err`), and the cell's `wall_area`,
+//! `size_xz`, `grain_mass`, `wall_particles` (per wall) and `profile_bin_width`.
+
+use super::run::{put, write_atomic};
+use super::CliError;
+use rheocal::measure::cg_kernel::Kernel;
+use rheocal::measure::profile::ProfileRow;
+use rheocal::measure::wall_profiles::{wall_figures, ProfileRecorder};
+use rheocal::measure::Rheology;
+use rheocal::scene::wall_shear::{
+    DEFAULT_BINS_PER_DIAMETER, DEFAULT_PROFILE_WIDTH, DEFAULT_SNAPSHOTS_PER_SAMPLE,
+};
+use rheocal::scene::Scene;
+use rheocal::sim::walls::WallLayout;
+use rheocal::sim::world::World;
+use rheocal::sim::Sample;
+use serde_json::{json, Map, Value};
+use std::path::Path;
+
+/// The recorder of a wall-shear run: the scene's `[profiles]`, or a Gaussian of one mean
+/// diameter on bins of half a diameter (the flux and wall figures need a profile either way).
+pub fn recorder(scene: &Scene, lay: &WallLayout, w: &World) -> (ProfileRecorder, u64) {
+    let d = scene.params().particles.diameter;
+    let (kernel, bin, snapshots) = match &scene.resolved.profiles {
+        Some(s) => (s.kernel, s.bin_width, s.snapshots_per_sample),
+        None => (
+            Kernel::Gaussian {
+                width: DEFAULT_PROFILE_WIDTH * d,
+            },
+            d / DEFAULT_BINS_PER_DIAMETER,
+            DEFAULT_SNAPSHOTS_PER_SAMPLE,
+        ),
+    };
+    (ProfileRecorder::new(kernel, bin, lay, w), snapshots)
+}
+
+/// CSV text of profile rows after a `#` provenance line.
+fn profile_csv(rows: &[ProfileRow], provenance: &str) -> Result<String, CliError> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r)
+            .map_err(|e| CliError::failed(format!("cannot write a profile row: {e}")))?;
+    }
+    let body = w
+        .into_inner()
+        .map_err(|e| CliError::failed(format!("cannot write a profile: {e}")))?;
+    Ok(format!(
+        "# {provenance}\n{}",
+        String::from_utf8_lossy(&body)
+    ))
+}
+
+/// Write the profiles and add the wall figures to the summary map `m`.
+pub fn write_outputs(
+    out: &Path,
+    scene: &Scene,
+    samples: &[Sample],
+    rec: &ProfileRecorder,
+    lay: &WallLayout,
+    r: &Rheology,
+    m: &mut Map<String, Value>,
+) -> Result<(), CliError> {
+    let p = scene.params();
+    let (d, rho) = (p.particles.diameter, p.particles.density);
+    let provenance = super::run::provenance(scene);
+    let steady = r.steady_strain;
+    let Some(avg) = rec.average(steady, f64::INFINITY) else {
+        return Err(CliError::failed(format!(
+            "{}: no profile snapshot after the steady strain {steady}",
+            scene.file
+        )));
+    };
+    let rows = rec.gap_rows(&avg, d, rho);
+    write_atomic(
+        &out.join("profile.csv"),
+        &profile_csv(&rows, &format!("{provenance} strain [{steady}, end)"))?,
+    )?;
+    let dir = out.join("profiles");
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| CliError::failed(format!("cannot create {}: {e}", dir.display())))?;
+    let outputs = scene
+        .resolved
+        .profiles
+        .map_or(rheocal::scene::wall_shear::DEFAULT_PROFILE_OUTPUTS, |s| {
+            s.outputs
+        });
+    let total = samples.last().map_or(0.0, |s| s.strain);
+    let mut index = format!("# {provenance}\nfile,strain_from,strain_to,snapshots\n");
+    for k in 0..outputs {
+        let (a, b) = (
+            total * k as f64 / outputs as f64,
+            total * (k + 1) as f64 / outputs as f64,
+        );
+        let b = if k + 1 == outputs { f64::INFINITY } else { b };
+        if let Some(pk) = rec.average(a, b) {
+            let name = format!("profile_{k:03}.csv");
+            let text = profile_csv(
+                &rec.gap_rows(&pk, d, rho),
+                &format!("{provenance} strain [{a}, {b})"),
+            )?;
+            write_atomic(&dir.join(&name), &text)?;
+            index.push_str(&format!("{name},{a},{},{}\n", b.min(total), pk.samples));
+        }
+    }
+    write_atomic(&dir.join("index.csv"), &index)?;
+    let flux: Vec<f64> = rec
+        .snapshots
+        .iter()
+        .map(|(_, s)| rec.granular_flux(s))
+        .collect();
+    if let Some(f) = wall_figures(samples, &flux, steady, lay.area) {
+        put(m, "granular_flux", f.granular_flux);
+        put(m, "wall_velocity", f.wall_velocity);
+        put(m, "wall_shear_stress", f.wall_shear_stress);
+        put(m, "wall_normal_stress", f.wall_normal_stress);
+        put(m, "bottom_normal_stress", f.bottom_normal_stress);
+        put(m, "gap", f.gap);
+    }
+    m.insert("wall_area".into(), json!(lay.area));
+    m.insert("size_xz".into(), json!(lay.size_xz));
+    m.insert("grain_mass".into(), json!(lay.grain_mass));
+    m.insert("wall_particles".into(), json!(lay.per_wall));
+    m.insert("profile_bin_width".into(), json!(rec.bin_width()));
+    Ok(())
+}

@@ -1,0 +1,264 @@
+//! Preparation and shear of the wall-driven planar shear cell (geometry and the wall drive
+//! in `walls`).
+//!
+//! Preparation ("fill the gap, settle"): the grains are inserted at φ = 0.3 between the walls;
+//! - under a normal load P the top wall comes down as a rigid body under P, the x drive off,
+//!   its speed capped at `PREP_VOLUME_RATE` spans per collision time while the fill is loose
+//!   and at `WALL_SPEED_CAP` √(P/ρs) once the grains push back, until the mean normal stress on it over `PREP_CHECK_STEPS` is within
+//!   `PREP_WALL_STRESS_TOL` of P and the kinetic energy per grain is below `PREP_KE_TOL` P d³
+//!   (or `PREP_MAX_INERTIAL_TIMES` inertial times d√(ρs/P) after the descent);
+//! - at a fixed gap the top wall moves down at `PREP_VOLUME_RATE` spans per collision time to
+//!   the gap, then the fill relaxes until its kinetic energy per grain is below `PREP_KE_TOL`
+//!   σ d³ (σ the larger wall normal stress) or `PREP_RELAX_COLLISION_TIMES` have passed.
+//!
+//! Shear: the top wall driven at the scene's velocity or force. The strain is the top wall's
+//! displacement over the gap at the start of shear. With a velocity drive the samples come
+//! every `run.sample_strain`; with a force drive the interval is set from the wall velocity
+//! of the last interval (at least `FORCE_DRIVE_MIN_INERTIAL` as an inertial number across the
+//! gap, which also bounds the run's duration if the cell jams).
+
+use super::neighbour::PairList;
+use super::params::{WallDrive, WallLoad, WallShearParams};
+use super::pipeline::Control;
+use super::prepare::{
+    PREP_CHECK_STEPS, PREP_KE_TOL, PREP_MAX_INERTIAL_TIMES, PREP_RELAX_COLLISION_TIMES,
+    PREP_VOLUME_RATE,
+};
+use super::simulation::{PrepReport, Sample, ShearReport, SimError, Simulation};
+use super::walls::{WallControl, WallLayout, WallNormal, WallSums, WALL_SPEED_CAP};
+use super::world::World;
+use std::time::Instant;
+
+/// Relative tolerance on the top wall's mean normal stress that ends a loaded preparation.
+pub const PREP_WALL_STRESS_TOL: f64 = 0.05;
+/// Slowest wall velocity a force-driven run plans its sample intervals for, as an inertial
+/// number across the gap: V_min = this × (gap/d) √(τ/ρs), τ the imposed shear stress.
+pub const FORCE_DRIVE_MIN_INERTIAL: f64 = 1e-3;
+
+/// The wall-shear parameters and the layout of a walled simulation.
+fn wall_setup(sim: &Simulation) -> Result<(WallShearParams, WallLayout), SimError> {
+    match (&sim.params.cell.kind, sim.walls) {
+        (super::params::CellKind::WallShear(wp), Some(l)) => Ok((wp.clone(), l)),
+        _ => Err(SimError::BadParams(
+            "this simulation has no walls (cell.kind is not \"wall-shear\")".into(),
+        )),
+    }
+}
+
+/// The y motion a load asks for, with the speed cap of `walls`.
+fn normal_control(load: WallLoad, rho: f64) -> WallNormal {
+    match load {
+        WallLoad::Pressure(p) => WallNormal::Pressure {
+            stress: p,
+            cap: WALL_SPEED_CAP * (p / rho).sqrt(),
+            gas_cap: WALL_SPEED_CAP * (p / rho).sqrt(),
+        },
+        WallLoad::FixedGap => WallNormal::Fixed,
+    }
+}
+
+/// Kinetic energy per grain at the last step, J (wall particles carry none).
+fn kinetic_per_grain(sim: &Simulation) -> f64 {
+    let k = &sim.pipe.kinetic;
+    let grains = sim.params.particles.count.max(1);
+    (k.trans_energy() + k.rot_energy) / grains as f64
+}
+
+/// Advance `steps` under `ctl` with fresh wall sums; returns their means.
+fn advance_walls(sim: &mut Simulation, steps: u64, ctl: WallControl) -> Result<WallSums, SimError> {
+    sim.pipe.wall_sums = WallSums::default();
+    sim.advance(steps, Control::Walls(ctl))?;
+    Ok(sim.pipe.wall_sums)
+}
+
+fn top_y(w: &World) -> f64 {
+    w.walls.map_or(0.0, |m| m.top_y)
+}
+
+/// Fill the gap and settle (see the module doc).
+pub fn prepare_walls(sim: &mut Simulation) -> Result<PrepReport, SimError> {
+    let (wp, lay) = wall_setup(sim)?;
+    let start = Instant::now();
+    let first = sim.world.steps;
+    sim.pipe.invalidate_and_resort();
+    let d = sim.params.particles.diameter;
+    let rho = sim.params.particles.density;
+    let mut ctl = WallControl {
+        drive: WallDrive::Velocity(0.0),
+        normal: WallNormal::Fixed,
+        layout: lay,
+    };
+    let mut stress = 0.0;
+    match wp.load {
+        WallLoad::Pressure(p) => {
+            let span = top_y(&sim.world) - lay.bottom_y;
+            let gas_cap = PREP_VOLUME_RATE * span / sim.collision_time();
+            ctl.normal = WallNormal::Pressure {
+                stress: p,
+                cap: WALL_SPEED_CAP * (p / rho).sqrt(),
+                gas_cap,
+            };
+            let t_inertial = d * (rho / p).sqrt();
+            let descent = span / gas_cap.min(WALL_SPEED_CAP * (p / rho).sqrt());
+            let max_steps = ((PREP_MAX_INERTIAL_TIMES * t_inertial + descent) / sim.dt) as u64;
+            while sim.world.steps - first < max_steps {
+                let sums = advance_walls(sim, PREP_CHECK_STEPS, ctl)?;
+                stress = sums.mean_forces()[1][1] / lay.area;
+                let relaxed = kinetic_per_grain(sim) < PREP_KE_TOL * p * d.powi(3);
+                if relaxed && (stress / p - 1.0).abs() < PREP_WALL_STRESS_TOL {
+                    break;
+                }
+            }
+        }
+        WallLoad::FixedGap => {
+            let target_y = lay.bottom_y + lay.diameter + wp.gap;
+            let span = top_y(&sim.world) - lay.bottom_y;
+            ctl.normal = WallNormal::Approach {
+                target_y,
+                speed: PREP_VOLUME_RATE * span / sim.collision_time(),
+            };
+            while top_y(&sim.world) > target_y {
+                advance_walls(sim, PREP_CHECK_STEPS, ctl)?;
+            }
+            ctl.normal = WallNormal::Fixed;
+            let max_steps = (PREP_RELAX_COLLISION_TIMES * sim.collision_time() / sim.dt) as u64;
+            let relax_start = sim.world.steps;
+            while sim.world.steps - relax_start < max_steps {
+                let f = advance_walls(sim, PREP_CHECK_STEPS, ctl)?.mean_forces();
+                stress = f[0][1].abs().max(f[1][1].abs()) / lay.area;
+                if kinetic_per_grain(sim) < PREP_KE_TOL * stress * d.powi(3) {
+                    break;
+                }
+            }
+        }
+    }
+    Ok(PrepReport {
+        steps: sim.world.steps - first,
+        wall_s: start.elapsed().as_secs_f64(),
+        solid_fraction: grain_fraction(sim, &lay),
+        pressure: stress,
+    })
+}
+
+/// Gap between the inner wall surfaces, m.
+fn gap(w: &World, lay: &WallLayout) -> f64 {
+    top_y(w) - lay.bottom_y - lay.diameter
+}
+
+/// Solid fraction of the grains in the gap between the inner wall surfaces.
+fn grain_fraction(sim: &Simulation, lay: &WallLayout) -> f64 {
+    sim.world.solid_volume() / (lay.area * gap(&sim.world, lay))
+}
+
+/// The sample of a walled cell: the engine's sample with the stresses over the layer between
+/// the wall centre planes (which holds every branch vector), φ over the gap, the per-grain
+/// figures over the grains only, and the wall figures of the interval.
+fn sample_walls(
+    sim: &mut Simulation,
+    lay: &WallLayout,
+    sums: &WallSums,
+) -> Result<Sample, SimError> {
+    let mut s = sim.sample_now()?;
+    let w = &sim.world;
+    let layer = lay.area * (top_y(w) - lay.bottom_y);
+    let ratio = w.cell.volume() / layer;
+    for a in 0..3 {
+        for b in 0..3 {
+            s.stress_contact[a][b] *= ratio;
+            s.stress_kinetic[a][b] *= ratio;
+        }
+    }
+    let all = w.len() as f64;
+    let grains = sim.params.particles.count as f64;
+    s.coordination *= all / grains;
+    s.granular_temperature *= all / grains;
+    s.gap = gap(w, lay);
+    s.solid_fraction = w.solid_volume() / (lay.area * s.gap);
+    s.cell = [w.cell.l[0], s.gap, w.cell.l[2]];
+    s.wall_force = sums.mean_forces();
+    s.wall_velocity = if sums.time > 0.0 {
+        sums.top_displacement[0] / sums.time
+    } else {
+        0.0
+    };
+    s.shear_rate = s.wall_velocity / s.gap;
+    Ok(s)
+}
+
+impl Simulation {
+    /// The wall layout of a wall-shear cell (`None` for the periodic cell).
+    pub fn wall_layout(&self) -> Option<WallLayout> {
+        self.walls
+    }
+
+    /// Shear a wall-shear cell for `strain` (top-wall displacement / initial gap), calling
+    /// `on_snapshot` with the world and the pair list `snapshots` times per sample interval
+    /// (evenly spaced, the last at the sample; the hook the coarse-grained profiles hang on)
+    /// and `on_sample` every ~`sample_strain`.
+    pub fn run_wall_shear(
+        &mut self,
+        strain: f64,
+        sample_strain: f64,
+        snapshots: u64,
+        on_snapshot: &mut dyn FnMut(&World, &PairList),
+        on_sample: &mut dyn FnMut(&Sample),
+    ) -> Result<ShearReport, SimError> {
+        let (wp, lay) = wall_setup(self)?;
+        if !(strain >= 0.0 && sample_strain > 0.0) {
+            return Err(SimError::BadParams(format!(
+                "run.strain must be ≥ 0 and run.sample_strain > 0 (got {strain}, {sample_strain})"
+            )));
+        }
+        let rho = self.params.particles.density;
+        let d = self.params.particles.diameter;
+        let ctl = WallControl {
+            drive: wp.drive,
+            normal: normal_control(wp.load, rho),
+            layout: lay,
+        };
+        let gap0 = gap(&self.world, &lay);
+        let start = Instant::now();
+        let first = self.world.steps;
+        // Planned wall speed of an interval: the imposed one, or the last measured one.
+        let floor = match wp.drive {
+            WallDrive::Velocity(u) => u.abs(),
+            WallDrive::Force(f) => {
+                let tau = (f * lay.per_wall as f64 / lay.area).abs();
+                FORCE_DRIVE_MIN_INERTIAL * gap0 / d * (tau / rho).sqrt()
+            }
+        };
+        if !(floor > 0.0 && floor.is_finite()) {
+            return Err(SimError::BadParams(format!(
+                "control.wall_velocity or control.wall_force must be nonzero to shear (planned wall speed {floor})"
+            )));
+        }
+        let time_limit = strain * gap0 / floor;
+        let mut speed = floor;
+        while self.shear_strain < strain && self.shear_time < time_limit {
+            let interval = (sample_strain * gap0 / speed).min(time_limit - self.shear_time);
+            let steps = ((interval / self.dt).round() as u64).max(1);
+            let parts = snapshots.clamp(1, steps);
+            self.pipe.wall_sums = WallSums::default();
+            for k in 0..parts {
+                self.advance(
+                    steps * (k + 1) / parts - steps * k / parts,
+                    Control::Walls(ctl),
+                )?;
+                on_snapshot(&self.world, &self.pipe.list);
+            }
+            let sums = self.pipe.wall_sums;
+            self.shear_time += sums.time;
+            self.shear_strain += sums.top_displacement[0] / gap0;
+            let s = sample_walls(self, &lay, &sums)?;
+            speed = s.wall_velocity.abs().max(floor);
+            if let WallDrive::Velocity(u) = wp.drive {
+                speed = u.abs();
+            }
+            on_sample(&s);
+        }
+        Ok(ShearReport {
+            steps: self.world.steps - first,
+            wall_s: start.elapsed().as_secs_f64(),
+        })
+    }
+}

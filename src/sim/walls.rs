@@ -1,0 +1,261 @@
+//! The wall-driven planar shear cell: geometry and the top wall's rigid-body drive.
+//!
+//! Two walls normal to y, each a triangular lattice of glued spheres (diameter D, centre
+//! spacing s ≥ D; seed 002 used D = 2d), periodic in x and z. The bottom wall is at rest; the
+//! top wall moves as one rigid body: along x at an imposed velocity, or under an imposed force
+//! f per wall particle (M dVx/dt = N f + Fx, seed 002's "constant torque"); along y at a fixed
+//! gap, or under the normal load P (M dVy/dt = Fy − P A, speed capped at `WALL_SPEED_CAP`
+//! √(P/ρs), or faster onto a loose fill during preparation). The light wall rings on the
+//! packing (stress waves of ±40 % at ~1 kHz in the instantaneous layer stress), but its force
+//! averaged over any interval of many periods is P A to within M ΔV/T: the wall figures are
+//! interval means, and the profiles average several snapshots per sample for the same reason. M is the wall's total mass, F the contact force of the grains on it, A = Lx Lz.
+//!
+//! Non-periodicity in y without touching the periodic cell: the Lees–Edwards cell (offset 0,
+//! γ̇ = 0) is made taller than twice the wall-to-wall span, so a minimum image never crosses
+//! the empty band above the top wall; the top wall may rise until `MAX_SPAN_FRACTION` Ly.
+
+use super::cell::LeesEdwardsCell;
+use super::neighbour::PairList;
+use super::params::{SimParams, WallDrive, WallShearParams};
+use super::pipeline::PREP_GAS_FRACTION;
+use super::prepare::{draw_radii, place_between, INSERT_SOLID_FRACTION};
+use super::rng::Rng;
+use super::simulation::SimError;
+use super::vec3::*;
+use super::world::{WallMotion, World, BOTTOM_WALL, GRAIN, TOP_WALL};
+
+/// Under a normal load the top wall's y speed is capped at this × √(P/ρs) (a wall falling
+/// freely onto a loose fill would hit it at several √(P/ρs) and overlap the grains deeply).
+pub const WALL_SPEED_CAP: f64 = 0.1;
+/// The cell height is this × the initial wall-to-wall span (centre plane to centre plane),
+/// plus `WALL_BAND_DIAMETERS` wall diameters: a minimum image then never crosses the band.
+pub const CELL_HEIGHT_SPANS: f64 = 2.0;
+pub const WALL_BAND_DIAMETERS: f64 = 4.0;
+/// The run stops with an error if the wall-to-wall span exceeds this fraction of Ly (the
+/// minimum image would start to pair grains across the empty band).
+pub const MAX_SPAN_FRACTION: f64 = 0.45;
+
+/// Where the walls are.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallLayout {
+    /// Centre plane of the bottom wall, m.
+    pub bottom_y: f64,
+    /// Wall particle diameter, m.
+    pub diameter: f64,
+    /// Wall particles per wall.
+    pub per_wall: usize,
+    /// Area A = Lx Lz of a wall, m².
+    pub area: f64,
+    /// Total mass of the top wall, kg.
+    pub top_mass: f64,
+    /// Edges Lx, Lz (whole wall lattices), m.
+    pub size_xz: [f64; 2],
+    /// Total mass of the grains, kg.
+    pub grain_mass: f64,
+}
+
+/// The centre positions of one triangular lattice wall at height y (rows along x, staggered
+/// by half a spacing every other row along z).
+fn lattice(nx: usize, nz: usize, s: f64, row: f64, y: f64) -> Vec<V3> {
+    let mut p = Vec::with_capacity(nx * nz);
+    for k in 0..nz {
+        let shift = if k % 2 == 1 { 0.5 * s } else { 0.0 };
+        for i in 0..nx {
+            p.push([(i as f64 + 0.25) * s + shift, y, (k as f64 + 0.5) * row]);
+        }
+    }
+    p
+}
+
+/// Whole lattice cells along x and z (an even number of rows, so the stagger is periodic).
+pub fn lattice_counts(wp: &WallShearParams) -> (usize, usize) {
+    let s = wp.wall_spacing;
+    let row = 0.5 * 3f64.sqrt() * s;
+    let nx = ((wp.size_xz[0] / s).round() as usize).max(1);
+    let nz = (2 * ((wp.size_xz[1] / (2.0 * row)).round() as usize)).max(2);
+    (nx, nz)
+}
+
+/// The world of a wall-shear scene: grains inserted at low φ between two walls whose gap is
+/// the larger of the scene's gap and the height that insertion needs. Deterministic in the seed.
+pub fn insert_between_walls(
+    p: &SimParams,
+    wp: &WallShearParams,
+) -> Result<(World, WallLayout), SimError> {
+    let mut rng = Rng::new(p.run.seed);
+    let radius = draw_radii(&mut rng, p);
+    let (nx, nz) = lattice_counts(wp);
+    let s = wp.wall_spacing;
+    let row = 0.5 * 3f64.sqrt() * s;
+    let (lx, lz) = (nx as f64 * s, nz as f64 * row);
+    let dw = wp.wall_diameter;
+    let solid: f64 = radius
+        .iter()
+        .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+        .sum();
+    let fill = (solid / (INSERT_SOLID_FRACTION * lx * lz)).max(wp.gap);
+    let bottom_y = dw;
+    let top_y = bottom_y + dw + fill;
+    let span = top_y - bottom_y;
+    let cell = LeesEdwardsCell {
+        l: [lx, CELL_HEIGHT_SPANS * span + WALL_BAND_DIAMETERS * dw, lz],
+        offset: 0.0,
+    };
+    let r_max = radius.iter().cloned().fold(0.0, f64::max);
+    let lo = bottom_y + 0.5 * dw + r_max;
+    let hi = top_y - 0.5 * dw - r_max;
+    let mut pos = place_between(&mut rng, &radius, &cell, [lo, hi])?;
+    let bottom = lattice(nx, nz, s, row, bottom_y);
+    let top = lattice(nx, nz, s, row, top_y);
+    let per_wall = bottom.len();
+    let mut kind = vec![GRAIN; pos.len()];
+    let mut all_r = radius;
+    for (k, w) in [(BOTTOM_WALL, bottom), (TOP_WALL, top)] {
+        kind.extend(std::iter::repeat_n(k, w.len()));
+        all_r.extend(std::iter::repeat_n(0.5 * dw, w.len()));
+        pos.extend(w);
+    }
+    let rho = p.particles.density;
+    let mut world = World::new(cell, pos, all_r, rho);
+    world.kind = kind;
+    world.walls = Some(WallMotion {
+        top_velocity: [0.0; 3],
+        gravity: wp.gravity,
+        bottom_y,
+        top_y,
+    });
+    let m_wall = rho * std::f64::consts::PI / 6.0 * dw.powi(3);
+    Ok((
+        world,
+        WallLayout {
+            bottom_y,
+            diameter: dw,
+            per_wall,
+            area: lx * lz,
+            top_mass: m_wall * per_wall as f64,
+            size_xz: [lx, lz],
+            grain_mass: rho * solid,
+        },
+    ))
+}
+
+/// How the top wall moves in y during a stage of the run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WallNormal {
+    /// At rest in y.
+    Fixed,
+    /// Rigid body under the normal stress, Pa, its speed capped at `cap`, m/s, or at
+    /// `gas_cap` while the grains push on it with less than `PREP_GAS_FRACTION` of the stress
+    /// (a loose fill during preparation: no contact network to hit hard yet).
+    Pressure { stress: f64, cap: f64, gas_cap: f64 },
+    /// Moving down at `speed`, m/s, until its centre plane reaches `target_y`, m.
+    Approach { target_y: f64, speed: f64 },
+}
+
+/// The top wall's drive in one stage (preparation: no x drive; shear: the scene's).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallControl {
+    pub drive: WallDrive,
+    pub normal: WallNormal,
+    pub layout: WallLayout,
+}
+
+/// Contact forces on the bottom and the top wall at the last force evaluation, N.
+pub fn wall_forces(w: &World, list: &PairList) -> [V3; 2] {
+    let mut f = [[0.0; 3]; 2];
+    for (i, &k) in w.kind.iter().enumerate() {
+        if k != GRAIN {
+            let fi = list.loads.force[i];
+            let slot = usize::from(k == TOP_WALL);
+            f[slot] = add(f[slot], fi);
+        }
+    }
+    f
+}
+
+/// The wall stage of a step: the top wall's velocity over the coming half step from the forces
+/// at t (leapfrog, like the grains); returns the forces on the walls. Errors if the top wall
+/// rose so far that the minimum image would pair grains across the empty band.
+pub fn drive_top_wall(
+    ctl: &WallControl,
+    w: &mut World,
+    list: &PairList,
+    dt: f64,
+) -> Result<[V3; 2], SimError> {
+    let f = wall_forces(w, list);
+    let ly = w.cell.l[1];
+    let Some(m) = w.walls.as_mut() else {
+        return Ok(f);
+    };
+    let lay = &ctl.layout;
+    let top = f[1];
+    let mut v = m.top_velocity;
+    v[0] = match ctl.drive {
+        WallDrive::Velocity(u) => u,
+        // M dVx/dt = N f + Fx (seed 002, constant force per wall particle).
+        WallDrive::Force(per) => v[0] + dt * (lay.per_wall as f64 * per + top[0]) / lay.top_mass,
+    };
+    v[1] = match ctl.normal {
+        WallNormal::Fixed => 0.0,
+        // M dVy/dt = Fy − P A, capped.
+        WallNormal::Pressure {
+            stress,
+            cap,
+            gas_cap,
+        } => {
+            let c = if top[1] < PREP_GAS_FRACTION * stress * lay.area {
+                gas_cap
+            } else {
+                cap
+            };
+            let free = v[1] + dt * (top[1] - stress * lay.area) / lay.top_mass;
+            free.clamp(-c, c)
+        }
+        WallNormal::Approach { target_y, speed } => -speed.min((m.top_y - target_y) / dt),
+    };
+    v[2] = 0.0;
+    m.top_velocity = v;
+    m.top_y += v[1] * dt;
+    if m.top_y - m.bottom_y > MAX_SPAN_FRACTION * ly {
+        return Err(SimError::BlowUp {
+            step: w.steps,
+            particle: 0,
+            what: format!(
+                "the top wall rose to a span of {:.3e} m, beyond {MAX_SPAN_FRACTION} of the cell height {ly:.3e} m: the grains dilated far more than a dense flow does (normal load too small for the drive?)",
+                m.top_y - m.bottom_y
+            ),
+        });
+    }
+    Ok(f)
+}
+
+/// Wall forces and the top wall's displacement summed over the steps since the last sample
+/// (the sample reports their means: far less noisy than the force of one step).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WallSums {
+    /// Σ F Δt on the bottom and the top wall, N·s.
+    pub impulse: [V3; 2],
+    /// Σ V_top Δt, m.
+    pub top_displacement: V3,
+    /// Σ Δt, s.
+    pub time: f64,
+}
+
+impl WallSums {
+    pub fn add(&mut self, f: [V3; 2], top_velocity: V3, dt: f64) {
+        for k in 0..2 {
+            self.impulse[k] = axpy(self.impulse[k], dt, f[k]);
+        }
+        self.top_displacement = axpy(self.top_displacement, dt, top_velocity);
+        self.time += dt;
+    }
+    /// Mean forces on the bottom and the top wall, N.
+    pub fn mean_forces(&self) -> [V3; 2] {
+        let inv = if self.time > 0.0 {
+            1.0 / self.time
+        } else {
+            0.0
+        };
+        [scale(self.impulse[0], inv), scale(self.impulse[1], inv)]
+    }
+}
