@@ -6,6 +6,7 @@
 
 use super::CliError;
 use rheocal::measure::observables::{derive, primitives};
+use rheocal::measure::suspension::suspension_numbers;
 use rheocal::measure::{analyse, pressure_warning, timeseries, Estimate, Grains, Rheology};
 use rheocal::plot::timeseries_plot;
 use rheocal::scene::{self, Scene};
@@ -129,6 +130,22 @@ fn summary(scene: &Scene, r: &Rheology, run: &RunFigures) -> Value {
     put(&mut m, "coordination", r.coordination);
     put(&mut m, "coordination_nonrattler", r.coordination_nonrattler);
     put(&mut m, "rattler_fraction", r.rattler_fraction);
+    put(&mut m, "tau_contact", r.tau_contact);
+    put(&mut m, "tau_lub_normal", r.tau_lub_normal);
+    put(&mut m, "tau_lub_shear", r.tau_lub_shear);
+    put(&mut m, "tau_kinetic", r.tau_kinetic);
+    if let Some(f) = &scene.resolved.fluid {
+        let grains = Grains {
+            diameter: p.particles.diameter,
+            density: p.particles.density,
+        };
+        let n = suspension_numbers(r, grains, f.viscosity);
+        put(&mut m, "Iv", n.viscous_number);
+        put(&mut m, "eta_s", n.eta_s);
+        put(&mut m, "eta_n", n.eta_n);
+        m.insert("stokes_number".into(), json!(n.stokes_number));
+        m.insert("lubricated".into(), json!(p.suspension.is_some()));
+    }
     let rest = json!({
         "mu_definition": scene.resolved.friction.formula(),
         "mu_definitions": "mu_yy = -sigma_xy/sigma_yy (shear plane, the default mu); mu_p = -sigma_xy/p; mu_dev = |sigma'|/p; p = tr(sigma)/3",

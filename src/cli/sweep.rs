@@ -7,7 +7,7 @@
 
 use super::run::{print_warnings, run_scene};
 use super::CliError;
-use rheocal::scene::sweep::{load_sweep, value_text, SweepPoint};
+use rheocal::scene::sweep::{load_sweep, value_text, Sweep, SweepPoint};
 use serde_json::Value;
 use std::collections::HashSet;
 use std::io::Write;
@@ -69,6 +69,37 @@ pub const COLUMNS: [&str; 34] = [
     "particle_steps_per_s",
     "version",
 ];
+
+/// Columns added after `COLUMNS` when a sweep holds a suspension (a scene with `[fluid]`):
+/// the viscous numbers and the stress split of seed 000 eq. 13 (issue 6), keys of summary.json.
+pub const SUSPENSION_COLUMNS: [&str; 15] = [
+    "Iv",
+    "Iv_err",
+    "stokes_number",
+    "eta_s",
+    "eta_s_err",
+    "eta_n",
+    "eta_n_err",
+    "tau_contact",
+    "tau_contact_err",
+    "tau_lub_normal",
+    "tau_lub_normal_err",
+    "tau_lub_shear",
+    "tau_lub_shear_err",
+    "tau_kinetic",
+    "tau_kinetic_err",
+];
+
+/// The summary columns of a sweep's rheology.csv: `COLUMNS`, then `SUSPENSION_COLUMNS` if
+/// any of its scenes has a fluid.
+fn columns(sweep: &Sweep) -> Vec<&'static str> {
+    let wet = sweep
+        .points
+        .iter()
+        .any(|p| p.scene.resolved.fluid.is_some());
+    let extra: &[&str] = if wet { &SUSPENSION_COLUMNS } else { &[] };
+    COLUMNS.iter().chain(extra).copied().collect()
+}
 
 /// Parse `K/N` with 1 ≤ K ≤ N.
 pub fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
@@ -171,8 +202,8 @@ fn write_header(path: &Path, line: &str) -> Result<(), CliError> {
     }
 }
 
-fn row(point: &SweepPoint, summary: &Value) -> Vec<String> {
-    let mut cells: Vec<String> = COLUMNS.iter().map(|c| cell(summary.get(*c))).collect();
+fn row(point: &SweepPoint, summary: &Value, columns: &[&str]) -> Vec<String> {
+    let mut cells: Vec<String> = columns.iter().map(|c| cell(summary.get(*c))).collect();
     cells.extend(point.values.iter().map(|(_, v)| value_text(v)));
     cells
 }
@@ -186,7 +217,8 @@ pub fn main(args: &Args) -> Result<(), CliError> {
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError::failed(format!("cannot create {}: {e}", args.out.display())))?;
     let csv_path = args.out.join("rheology.csv");
-    let header: Vec<String> = COLUMNS
+    let columns = columns(&sweep);
+    let header: Vec<String> = columns
         .iter()
         .map(|c| c.to_string())
         .chain(sweep.keys.iter().cloned())
@@ -238,7 +270,7 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         print_warnings(&scene);
         match run_scene(&scene, &args.out.join("runs").join(&scene.hash), args.quiet) {
             Ok(summary) => {
-                append(&csv_path, &csv_line(&row(point, &summary))?)?;
+                append(&csv_path, &csv_line(&row(point, &summary, &columns))?)?;
                 ran += 1;
             }
             Err(e) => {

@@ -30,6 +30,7 @@ pub mod observables;
 pub mod profile;
 pub mod rheology;
 pub mod steady;
+pub mod suspension;
 pub mod timeseries;
 pub mod wall_profiles;
 

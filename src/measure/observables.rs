@@ -32,10 +32,12 @@ impl FrictionDefinition {
 }
 
 /// Number of primitive observables per sample.
-pub const K: usize = 12;
-/// Indices into a primitive vector: the symmetric total stress (contact + kinetic,
-/// compression positive), then φ, coordination, granular temperature, shear rate, the
-/// backbone coordination (rattlers excluded) and the rattler fraction.
+pub const K: usize = 16;
+/// Indices into a primitive vector: the symmetric total stress (contact + lubrication +
+/// kinetic, compression positive), then φ, coordination, granular temperature, shear rate, the
+/// backbone coordination (rattlers excluded) and the rattler fraction, then the shear-stress
+/// parts −σxy of seed 000 eq. 13 (contact, lubrication-normal, lubrication-shear, kinetic),
+/// which add up to τ.
 pub const SXX: usize = 0;
 pub const SYY: usize = 1;
 pub const SZZ: usize = 2;
@@ -48,6 +50,15 @@ pub const TEMP: usize = 8;
 pub const RATE: usize = 9;
 pub const COORD_BACKBONE: usize = 10;
 pub const RATTLERS: usize = 11;
+pub const TAU_CONTACT: usize = 12;
+pub const TAU_LUB_NORMAL: usize = 13;
+pub const TAU_LUB_SHEAR: usize = 14;
+pub const TAU_KINETIC: usize = 15;
+
+/// −(σxy + σyx)/2 of one stress part: its share of τ.
+fn shear_part(s: &[[f64; 3]; 3]) -> f64 {
+    -0.5 * (s[0][1] + s[1][0])
+}
 
 /// The grain properties the dimensionless numbers need.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,7 +72,8 @@ pub struct Grains {
 /// The primitive vector of one sample. Off-diagonal stresses are symmetrised,
 /// (σxy + σyx)/2: the Love–Weber contact sum is symmetric only on average.
 pub fn primitives(s: &Sample) -> [f64; K] {
-    let t = |i: usize, j: usize| s.stress_contact[i][j] + s.stress_kinetic[i][j];
+    let total = s.stress();
+    let t = |i: usize, j: usize| total[i][j];
     let sym = |i: usize, j: usize| 0.5 * (t(i, j) + t(j, i));
     [
         t(0, 0),
@@ -76,6 +88,10 @@ pub fn primitives(s: &Sample) -> [f64; K] {
         s.shear_rate,
         s.coordination_nonrattler,
         s.rattler_fraction,
+        shear_part(&s.stress_contact),
+        shear_part(&s.stress_lub_normal),
+        shear_part(&s.stress_lub_shear),
+        shear_part(&s.stress_kinetic),
     ]
 }
 
@@ -110,6 +126,12 @@ pub struct Derived {
     pub temperature: f64,
     /// γ̇, 1/s.
     pub shear_rate: f64,
+    /// Shear-stress parts (seed 000 eq. 13), Pa: contact, lubrication normal and shear,
+    /// kinetic; they add up to `shear_stress`.
+    pub tau_contact: f64,
+    pub tau_lub_normal: f64,
+    pub tau_lub_shear: f64,
+    pub tau_kinetic: f64,
 }
 
 /// The rheology of primitive averages `m` for grains `g`.
@@ -146,6 +168,10 @@ pub fn derive(m: &[f64; K], g: Grains) -> Derived {
         rattler_fraction: m[RATTLERS],
         temperature: m[TEMP],
         shear_rate: m[RATE],
+        tau_contact: m[TAU_CONTACT],
+        tau_lub_normal: m[TAU_LUB_NORMAL],
+        tau_lub_shear: m[TAU_LUB_SHEAR],
+        tau_kinetic: m[TAU_KINETIC],
     }
 }
 
@@ -211,5 +237,31 @@ mod tests {
         let m = primitives(&s);
         assert_eq!(m[SYY], 4.0);
         assert_eq!(m[SXY], -2.0);
+    }
+
+    #[test]
+    fn lubrication_parts_enter_the_total_and_the_shear_split_adds_up() {
+        let s = Sample {
+            stress_contact: [[0.0, -1.0, 0.0], [-3.0, 2.0, 0.0], [0.0, 0.0, 0.0]],
+            stress_kinetic: [[0.0, -0.5, 0.0], [-0.5, 2.0, 0.0], [0.0, 0.0, 0.0]],
+            stress_lub_normal: [[0.0, -4.0, 0.0], [-4.0, 1.0, 0.0], [0.0, 0.0, 0.0]],
+            stress_lub_shear: [[0.0, -6.0, 0.0], [-8.0, 0.5, 0.0], [0.0, 0.0, 0.0]],
+            ..Default::default()
+        };
+        let d = derive(
+            &primitives(&s),
+            Grains {
+                diameter: 1.0,
+                density: 1.0,
+            },
+        );
+        assert_eq!(d.pressure, 5.5);
+        // τ = 2 + 0.5 + 4 + 7 = 13.5, each part the symmetrised −σxy of its tensor.
+        assert_eq!(
+            (d.tau_contact, d.tau_kinetic, d.tau_lub_normal, d.tau_lub_shear),
+            (2.0, 0.5, 4.0, 7.0)
+        );
+        let parts = d.tau_contact + d.tau_kinetic + d.tau_lub_normal + d.tau_lub_shear;
+        assert_eq!(parts, d.shear_stress);
     }
 }

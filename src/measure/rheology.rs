@@ -97,6 +97,12 @@ pub struct Rheology {
     pub coordination_nonrattler: Estimate,
     pub rattler_fraction: Estimate,
     pub temperature: Estimate,
+    /// Shear-stress parts of seed 000 eq. 13 (contact, lubrication normal and shear,
+    /// kinetic), Pa; they add up to `shear_stress`.
+    pub tau_contact: Estimate,
+    pub tau_lub_normal: Estimate,
+    pub tau_lub_shear: Estimate,
+    pub tau_kinetic: Estimate,
     pub shear_rate: f64,
     /// Strain where averaging starts (given, or found by MSER-5).
     pub steady_strain: f64,
@@ -252,6 +258,10 @@ pub fn analyse(
         coordination_nonrattler: est(|d| d.coordination_nonrattler),
         rattler_fraction: est(|d| d.rattler_fraction),
         temperature: est(|d| d.temperature),
+        tau_contact: est(|d| d.tau_contact),
+        tau_lub_normal: est(|d| d.tau_lub_normal),
+        tau_lub_shear: est(|d| d.tau_lub_shear),
+        tau_kinetic: est(|d| d.tau_kinetic),
         shear_rate: whole.shear_rate,
         steady_strain: samples[start].strain,
         steady_auto: steady_strain.is_none(),

@@ -85,6 +85,7 @@ mod tests {
                 load_packing: None,
                 save_packing: None,
             },
+            suspension: None,
         }
     }
 

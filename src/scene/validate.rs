@@ -8,8 +8,8 @@ use super::suspension::{self, FluidParams};
 use super::wall_shear::{self, ProfileSettings};
 use crate::measure::FrictionDefinition;
 use crate::sim::{
-    CellKind, CellParams, ContactParams, ControlParams, ElasticModel, ParticleParams, RunParams,
-    SimParams, Target,
+    CellKind, CellParams, ContactParams, ControlParams, ElasticModel, NormalLubricationScheme,
+    ParticleParams, RunParams, SimParams, SuspensionParams, Target,
 };
 use std::path::Path;
 
@@ -429,13 +429,15 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
     let (contact, stiffness_ratio) = contact(cfg, pressure, particles.diameter)?;
     let profiles = wall_shear::profiles(cfg, particles.diameter)?;
     let (run, checkpoint_strain) = run(cfg, base_dir, &mut warnings)?;
-    if lubrication.is_some() {
-        // The lubrication units and the Maxwell element exist (`sim::contact::lubrication`,
-        // `maxwell`, `lubricated_pair`) but the pair kernel does not call them yet: refuse
-        // rather than run a lubricated scene dry.
-        return Err("lubrication: the DEM engine does not run lubricated contacts yet (issue 6); remove [lubrication] to shear the grains dry".into());
-    }
-    if fluid.is_some() {
+    let suspension = match (lubrication, fluid.as_ref()) {
+        (Some(lubrication), Some(f)) => Some(SuspensionParams {
+            fluid_density: f.density,
+            lubrication,
+            normal_scheme: NormalLubricationScheme::Maxwell,
+        }),
+        _ => None,
+    };
+    if fluid.is_some() && suspension.is_none() {
         warnings.push("fluid: no fluid force acts on the grains (no [lubrication]); the fluid only sets γ̇ through control.viscous_number".into());
     }
     Ok(Resolved {
@@ -445,6 +447,7 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
             cell,
             control,
             run,
+            suspension,
         },
         checkpoint_strain,
         friction: cfg.measure.friction,

@@ -15,6 +15,7 @@ pub mod contact;
 pub mod forces;
 pub mod integrate;
 pub mod loads;
+pub mod lubrication_stage;
 pub mod neighbour;
 pub mod packing;
 pub mod params;

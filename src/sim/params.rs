@@ -13,6 +13,33 @@ pub struct SimParams {
     pub cell: CellParams,
     pub control: ControlParams,
     pub run: RunParams,
+    /// A viscous interstitial fluid with lubrication between near neighbours (issue 6);
+    /// `None` for dry grains (no lubrication code runs, and the scene hash is unchanged).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<SuspensionParams>,
+}
+
+/// How the normal lubrication force is advanced over a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum NormalLubricationScheme {
+    /// The Maxwell visco-elastic element of seed 000 (eqs. 10–11), exact update
+    /// (`contact::maxwell`): stable at the contact time step whatever the gap.
+    #[default]
+    Maxwell,
+    /// The plain explicit dashpot F = ν(h)·vn: kept only to show (tests, benchmarks) where it
+    /// fails, Δt > 2 m*/ν(εa).
+    Explicit,
+}
+
+/// A dense viscous suspension: the fluid and the lubrication between near neighbours.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SuspensionParams {
+    /// Fluid density ρ_f, kg/m³ (reported; no buoyancy acts in a periodic cell).
+    pub fluid_density: f64,
+    /// The lubrication units (viscosity, tangential law, torques, roughness, cut-off).
+    pub lubrication: crate::sim::contact::lubrication::Lubrication,
+    #[serde(default)]
+    pub normal_scheme: NormalLubricationScheme,
 }
 
 /// One species of spheres (more species come with the cohesion issue).

@@ -5,7 +5,8 @@
 use super::barostat::Barostat;
 use super::contact::ContactLaw;
 use super::forces::{pair_forces, ContactSums};
-use super::integrate::{advance, KineticSums};
+use super::integrate::{advance, kinetic_now, KineticSums};
+use super::lubrication_stage::LubricationStage;
 use super::neighbour::PairList;
 use super::simulation::SimError;
 use super::vec3::V3;
@@ -68,6 +69,9 @@ pub struct Pipeline {
     /// Wall forces and motion since the last reset (walled cells only).
     pub wall_sums: WallSums,
     pub times: StageTimes,
+    /// The lubrication list and kernel of a suspension (`None` for dry grains: every pass
+    /// then runs exactly the dry code).
+    pub lub: Option<LubricationStage>,
 }
 
 impl Pipeline {
@@ -87,6 +91,7 @@ impl Pipeline {
             solid_volume: 0.0,
             wall_sums: WallSums::default(),
             times: StageTimes::default(),
+            lub: None,
         }
     }
 
@@ -113,6 +118,7 @@ impl Pipeline {
             w.reset_predictions();
             self.solid_volume = w.solid_volume();
             if self.resort_requested {
+                self.save_lubrication_history(w);
                 self.list.resort(w);
                 self.resort_requested = false;
             }
@@ -131,18 +137,33 @@ impl Pipeline {
         dt: f64,
     ) -> Result<(), SimError> {
         self.ensure_forces(law, w, dt)?;
+        self.save_lubrication_history(w);
         self.list.resort(w);
         self.list.build(w);
+        if let Some(l) = self.lub.as_mut() {
+            l.build(w);
+        }
         self.disp.clear();
         self.disp.resize(w.len(), [0.0; 3]);
         Ok(())
     }
 
+    /// Keep the lubrication history by global ids before the particles are re-sorted.
+    fn save_lubrication_history(&mut self, w: &World) {
+        if let Some(l) = self.lub.as_mut() {
+            l.save_history(w);
+        }
+    }
+
     fn rebuild(&mut self, w: &mut World, allow_resort: bool) {
         if allow_resort && self.list.builds % RESORT_EVERY_BUILDS == 0 {
+            self.save_lubrication_history(w);
             self.list.resort(w);
         }
         self.list.build(w);
+        if let Some(l) = self.lub.as_mut() {
+            l.build(w);
+        }
         self.disp.clear();
         self.disp.resize(w.len(), [0.0; 3]);
         self.strain_since = 0.0;
@@ -157,6 +178,10 @@ impl Pipeline {
         full: bool,
     ) -> Result<(), SimError> {
         self.contact = pair_forces(law, w, &mut self.list, &mut self.contact_partial, dt, full);
+        if let Some(l) = self.lub.as_mut() {
+            l.forces(w, dt);
+            l.add_loads(&mut self.list.loads);
+        }
         if self.contact.max_overlap_ratio > BLOWUP_OVERLAP_RATIO {
             let s = self.list.slots[self.contact.max_overlap_pair];
             return Err(SimError::BlowUp {
@@ -210,7 +235,11 @@ impl Pipeline {
         let t2 = Instant::now();
         let reach = self.list.reach(w);
         let moved = 2.0 * kin.max_disp2.sqrt() + (self.strain_since + self.dilation_since) * reach;
-        if moved > self.list.skin {
+        let affine = self.strain_since + self.dilation_since;
+        let lub_moved = self.lub.as_ref().is_some_and(|l| {
+            l.needs_rebuild(w, kin.max_disp2.sqrt(), affine)
+        });
+        if moved > self.list.skin || lub_moved {
             self.rebuild(w, true);
         }
         let t3 = Instant::now();
@@ -223,16 +252,35 @@ impl Pipeline {
         Ok(())
     }
 
-    /// Total compression-positive stress (contact + kinetic) of the last measured time, Pa.
+    /// Total compression-positive stress (contact + lubrication + kinetic) of the last
+    /// measured time, Pa.
     pub fn stress(&self, w: &World) -> [[f64; 3]; 3] {
         let v = w.cell.volume();
+        let lub = self.lub.as_ref().map(|l| l.totals.fl()).unwrap_or_default();
         let mut s = [[0.0; 3]; 3];
         for a in 0..3 {
             for b in 0..3 {
-                s[a][b] = (self.contact.fl[a][b] + self.kinetic.mvv[a][b]) / v;
+                s[a][b] = (self.contact.fl[a][b] + lub[a][b] + self.kinetic.mvv[a][b]) / v;
             }
         }
         s
+    }
+
+    /// The kinetic sums at the current full step (a sample on demand); the contact list's
+    /// loads already hold the lubrication loads.
+    pub fn kinetic_now(&self, w: &World, dt: f64) -> KineticSums {
+        kinetic_now(w, &self.list, dt)
+    }
+
+    /// Stiffness sums (σyy, isotropic) of the contacts plus the lubrication films, N·m.
+    fn stiffness_sums(&self) -> (f64, f64) {
+        let (yy, iso) = self.lub.as_ref().map_or((0.0, 0.0), |l| {
+            (l.totals.stiffness_yy, l.totals.stiffness_iso)
+        });
+        (
+            self.contact.stiffness_yy + yy,
+            self.contact.stiffness_iso + iso,
+        )
     }
 
     fn control_rates(&mut self, control: &Control, w: &World, dt: f64) -> V3 {
@@ -242,8 +290,9 @@ impl Pipeline {
             Control::Fixed => [0.0; 3],
             Control::NormalStress(b) => {
                 let s = self.stress(w);
+                let stiffness_yy = self.stiffness_sums().0;
                 self.smoothed_stiffness =
-                    b.smooth(self.smoothed_stiffness, self.contact.stiffness_yy / v, dt);
+                    b.smooth(self.smoothed_stiffness, stiffness_yy / v, dt);
                 [
                     0.0,
                     b.strain_rate(s[1][1], self.smoothed_stiffness, w.cell.l[1], phi),
@@ -253,11 +302,9 @@ impl Pipeline {
             Control::Isotropic(b) => {
                 let s = self.stress(w);
                 let p = (s[0][0] + s[1][1] + s[2][2]) / 3.0;
-                self.smoothed_stiffness = b.smooth(
-                    self.smoothed_stiffness,
-                    self.contact.stiffness_iso / (3.0 * v),
-                    dt,
-                );
+                let stiffness_iso = self.stiffness_sums().1;
+                self.smoothed_stiffness =
+                    b.smooth(self.smoothed_stiffness, stiffness_iso / (3.0 * v), dt);
                 let r = if p < PREP_GAS_FRACTION * b.target {
                     -b.rate_cap
                 } else {

@@ -68,5 +68,6 @@ pub fn dense_shear(
             load_packing: None,
             save_packing: None,
         },
+        suspension: None,
     }
 }

@@ -3,7 +3,7 @@
 
 use super::barostat::Barostat;
 use super::contact::ContactModel;
-use super::integrate::kinetic_now;
+use super::lubrication_stage::{stage_for, timestep_limit};
 use super::packing::Packing;
 use super::params::{CellKind, SimParams, Target};
 use super::pipeline::{Control, Pipeline, StageTimes};
@@ -35,6 +35,10 @@ pub struct Sample {
     pub stress_contact: [[f64; 3]; 3],
     /// Kinetic part from velocity fluctuations about the streaming profile, Pa.
     pub stress_kinetic: [[f64; 3]; 3],
+    /// Lubrication parts (seed 000 eq. 13): from the normal and from the tangential
+    /// lubrication forces, Pa (zero for dry grains).
+    pub stress_lub_normal: [[f64; 3]; 3],
+    pub stress_lub_shear: [[f64; 3]; 3],
     /// Solid volume fraction φ.
     pub solid_fraction: f64,
     /// Mean number of contacts per particle (touching pairs ×2 / N).
@@ -66,12 +70,14 @@ pub struct Sample {
 }
 
 impl Sample {
-    /// Total compression-positive stress (contact + kinetic), Pa.
+    /// Total compression-positive stress (contact + lubrication + kinetic), Pa.
     pub fn stress(&self) -> [[f64; 3]; 3] {
         let mut s = self.stress_contact;
         for a in 0..3 {
             for b in 0..3 {
-                s[a][b] += self.stress_kinetic[a][b];
+                s[a][b] += self.stress_kinetic[a][b]
+                    + self.stress_lub_normal[a][b]
+                    + self.stress_lub_shear[a][b];
             }
         }
         s
@@ -194,13 +200,34 @@ impl Simulation {
             shear_strain: 0.0,
             walls: None,
         };
-        sim.derive_timestep();
+        sim.reset_lubrication()?;
+        sim.derive_timestep()?;
         Ok(sim)
     }
 
-    fn derive_timestep(&mut self) {
+    /// Δt = run.timestep_fraction × t_c, or less if the explicit lubrication terms need it
+    /// (`lubrication_stage::timestep_limit`).
+    fn derive_timestep(&mut self) -> Result<(), SimError> {
         self.t_c = collision_time(&self.model, &self.params, &self.world.radius);
         self.dt = self.params.run.timestep_fraction * self.t_c;
+        self.dt = self
+            .dt
+            .min(timestep_limit(&self.params, &self.world.radius)?);
+        Ok(())
+    }
+
+    /// A fresh lubrication stage for the current world (none for dry grains).
+    fn reset_lubrication(&mut self) -> Result<(), SimError> {
+        let margin = self.pipe.list.skin;
+        self.pipe.lub = stage_for(&self.params, &self.world, margin)?;
+        self.pipe.invalidate();
+        Ok(())
+    }
+
+    /// Whether lubrication acts (the scene has a suspension and the grains are not being
+    /// packed).
+    pub fn lubricated(&self) -> bool {
+        self.pipe.lub.is_some()
     }
 
     /// Number of particles.
@@ -277,12 +304,17 @@ impl Simulation {
         self.advance(steps, Control::Fixed)
     }
 
-    /// Isotropic compression to the target pressure or solid fraction.
+    /// Isotropic compression to the target pressure or solid fraction. The grains are packed
+    /// dry (a suspension's lubrication would only slow the compression of the initial gas);
+    /// lubrication acts again from the first step after.
     pub fn prepare(&mut self) -> Result<PrepReport, SimError> {
         if self.walls.is_some() {
             return super::wall_shear::prepare_walls(self);
         }
-        super::prepare::prepare(self)
+        self.pipe.lub = None;
+        let report = super::prepare::prepare(self);
+        self.reset_lubrication()?;
+        report
     }
 
     /// Save the prepared packing.
@@ -299,8 +331,8 @@ impl Simulation {
         }
         self.world = w;
         self.pipe.invalidate_and_resort();
-        self.derive_timestep();
-        Ok(())
+        self.reset_lubrication()?;
+        self.derive_timestep()
     }
 
     /// The measurement of the current state (forces are computed first if the world changed).
@@ -309,7 +341,7 @@ impl Simulation {
             .ensure_forces(&law, world, dt))?;
         let kin = self
             .pool
-            .install(|| kinetic_now(&self.world, &self.pipe.list, self.dt));
+            .install(|| self.pipe.kinetic_now(&self.world, self.dt));
         let w = &self.world;
         let c = &self.pipe.contact;
         let v = w.cell.volume();
@@ -342,10 +374,15 @@ impl Simulation {
             elastic_energy: c.elastic_energy,
             ..Default::default()
         };
+        let lub = self.pipe.lub.as_ref().map(|l| l.totals.split);
         for a in 0..3 {
             for b in 0..3 {
                 sample.stress_contact[a][b] = c.fl[a][b] / v;
                 sample.stress_kinetic[a][b] = kin.mvv[a][b] / v;
+                if let Some(l) = &lub {
+                    sample.stress_lub_normal[a][b] = l.normal_fl[a][b] / v;
+                    sample.stress_lub_shear[a][b] = l.shear_fl[a][b] / v;
+                }
             }
         }
         Ok(sample)

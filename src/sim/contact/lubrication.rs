@@ -9,6 +9,7 @@
 //! velocities are "i minus j", forces are on i (j gets the opposite), so approach is vn < 0.
 
 use super::super::vec3::{axpy, cross, dot, scale, V3};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Rolling-torque prefactor of seed 000 eq. 5 as Chèvremont's Yade law has it (sheet §1.4:
@@ -23,7 +24,7 @@ pub const DEFAULT_CUTOFF: f64 = 0.5;
 pub const DEFAULT_ROUGHNESS: f64 = 0.01;
 
 /// Which tangential lubrication force a run uses (seed 000 eq. 4 and fig. 3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TangentialLubrication {
     /// ν_t = (πη/2)[−2a + (2a+h) ln((2a+h)/h)] (Frankel & Acrivos 1967; positive at every h).
     FrankelAcrivos,
@@ -34,7 +35,7 @@ pub enum TangentialLubrication {
 }
 
 /// Parameters of the lubrication units, validated once.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Lubrication {
     /// Fluid viscosity η, Pa·s.
     pub viscosity: f64,

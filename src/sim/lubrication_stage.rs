@@ -1,0 +1,395 @@
+//! The lubrication stage of a suspension step (issue 6): a second half pair list (a
+//! `PairList` whose reach is the lubrication cut-off plus the Verlet skin, so it also holds
+//! the non-touching near neighbours), the per-pair Maxwell history of the normal force
+//! (seed 000 eqs. 10–11, `contact::maxwell`), and the kernel that evaluates the normal and
+//! tangential lubrication forces and the rolling/twisting torques of every pair with surface
+//! gap h < cutoff·a (`contact::lubricated_pair`), in parallel with the contact list.
+//!
+//! Slots of this list reuse the contact slot layout, so `integrate::gather` sums them into
+//! per-particle loads (the list's own `loads`, then added to the contact loads the
+//! integrator reads): `force` is the force on i; the two torques are encoded exactly as
+//! lever = (T_i + T_j)/(R_i + R_j) and roll = T_i − R_i·lever, so that the gather's
+//! R_i·lever + roll = T_i and R_j·lever − roll = T_j. `xi` holds the Maxwell normal force as a
+//! vector f·n on i (its sign flips with the pair's orientation, like the force). The history
+//! is carried across rebuilds and re-sorts keyed by the global particle ids (a sorted merge),
+//! so this stage never touches the contact list's own carry-over.
+//!
+//! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
+//! lubrication forces, reduced per fixed chunk of pairs (deterministic whatever the threads).
+
+use super::contact::lubricated_pair::{LubricatedNormal, LubricationSums, PairState};
+use super::contact::lubrication::LubricationResponse;
+use super::integrate::gather;
+use super::loads::ParticleLoads;
+use super::neighbour::{PairList, PairSlot, RollSlot};
+use super::contact::maxwell::MaxwellNormal;
+use super::params::{ElasticModel, NormalLubricationScheme, SimParams, SuspensionParams};
+use super::simulation::SimError;
+use super::vec3::*;
+use super::world::World;
+use rayon::prelude::*;
+
+/// Lubrication sums of one chunk of pairs (and, reduced, of the whole list).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LubricationTotals {
+    /// Σ f ⊗ l of the normal and the shear lubrication forces, N·m (compression positive).
+    pub split: LubricationSums,
+    /// Σ k_step n_y² l_y² and Σ k_step |l|² with k_step = ∂f/∂δ over one step of the normal
+    /// element, N·m: what the barostat adds to the contact stiffness, so that its loop gain
+    /// stays below one step when the film stress answers a dilation (see `step_stiffness`).
+    pub stiffness_yy: f64,
+    pub stiffness_iso: f64,
+    /// Pairs inside the cut-off.
+    pub pairs: f64,
+}
+
+impl LubricationTotals {
+    pub fn add(&mut self, o: &LubricationTotals) {
+        self.split.add(&o.split);
+        self.stiffness_yy += o.stiffness_yy;
+        self.stiffness_iso += o.stiffness_iso;
+        self.pairs += o.pairs;
+    }
+
+    /// Σ f ⊗ l of all lubrication forces (normal + shear), N·m.
+    pub fn fl(&self) -> [[f64; 3]; 3] {
+        let mut s = self.split.normal_fl;
+        for a in 0..3 {
+            for b in 0..3 {
+                s[a][b] += self.split.shear_fl[a][b];
+            }
+        }
+        s
+    }
+}
+
+/// A lubricated pair carried across a rebuild, by global ids (lo < hi), oriented with the
+/// lower id as i: the Maxwell force vector, and the last outputs (so that a re-sort outside a
+/// step leaves the forces in place). Swapping i and j flips xi, force and roll, not lever.
+#[derive(Clone, Copy, Debug)]
+struct CarriedFilm {
+    key: u64,
+    xi: V3,
+    force: V3,
+    lever: V3,
+    roll: V3,
+}
+
+impl CarriedFilm {
+    fn flipped(self, flip: bool) -> CarriedFilm {
+        if !flip {
+            return self;
+        }
+        CarriedFilm {
+            xi: scale(self.xi, -1.0),
+            force: scale(self.force, -1.0),
+            roll: scale(self.roll, -1.0),
+            ..self
+        }
+    }
+}
+
+#[inline(always)]
+fn id_key(a: u32, b: u32) -> (u64, bool) {
+    if a < b {
+        (((a as u64) << 32) | b as u64, false)
+    } else {
+        (((b as u64) << 32) | a as u64, true)
+    }
+}
+
+/// The lubrication list, its history and its last sums.
+pub struct LubricationStage {
+    pub list: PairList,
+    pub law: LubricatedNormal,
+    pub scheme: NormalLubricationScheme,
+    /// Listing distance beyond the cut-off (the contact list's Verlet skin), m.
+    pub margin: f64,
+    partial: Vec<LubricationTotals>,
+    carried: Vec<CarriedFilm>,
+    /// `carried` holds the history of the current slots (saved before a re-sort).
+    saved: bool,
+    /// Sums of the last evaluation.
+    pub totals: LubricationTotals,
+}
+
+impl LubricationStage {
+    /// A stage for radii up to `r_max`, listing pairs with h < cutoff·a + `margin`.
+    pub fn new(
+        law: LubricatedNormal,
+        scheme: NormalLubricationScheme,
+        r_max: f64,
+        margin: f64,
+    ) -> LubricationStage {
+        LubricationStage {
+            list: PairList::new(law.lubrication.cutoff * r_max + margin, true),
+            law,
+            scheme,
+            margin,
+            partial: Vec::new(),
+            carried: Vec::new(),
+            saved: false,
+            totals: LubricationTotals::default(),
+        }
+    }
+
+    /// Whether the list must be rebuilt: a pair may have crossed the margin (`max_disp` the
+    /// largest peculiar displacement since the build, `affine` the accumulated |γ̇|Δt + |ε̇|Δt).
+    pub fn needs_rebuild(&self, w: &World, max_disp: f64, affine: f64) -> bool {
+        2.0 * max_disp + affine * self.list.reach(w) > self.margin
+    }
+
+    /// Keep the Maxwell forces of the current slots by global ids (call before the world is
+    /// re-sorted or the list rebuilt).
+    pub fn save_history(&mut self, w: &World) {
+        if self.saved {
+            return;
+        }
+        self.saved = true;
+        self.carried.clear();
+        for (s, r) in self.list.slots.iter().zip(&self.list.roll) {
+            if s.xi == [0.0; 3] && s.force == [0.0; 3] {
+                continue;
+            }
+            let (key, flip) = id_key(w.id[s.i as usize], w.id[s.j as usize]);
+            let c = CarriedFilm {
+                key,
+                xi: s.xi,
+                force: s.force,
+                lever: s.lever,
+                roll: r.torque,
+            };
+            self.carried.push(c.flipped(flip));
+        }
+        self.carried.sort_unstable_by_key(|c| c.key);
+    }
+
+    /// Rebuild the list for the current positions and restore the saved Maxwell forces.
+    pub fn build(&mut self, w: &World) {
+        self.save_history(w);
+        self.list.build(w);
+        if !self.carried.is_empty() {
+            for (s, r) in self.list.slots.iter_mut().zip(self.list.roll.iter_mut()) {
+                let (key, flip) = id_key(w.id[s.i as usize], w.id[s.j as usize]);
+                if let Ok(k) = self.carried.binary_search_by_key(&key, |c| c.key) {
+                    let c = self.carried[k].flipped(flip);
+                    s.xi = c.xi;
+                    s.force = c.force;
+                    s.lever = c.lever;
+                    r.torque = c.roll;
+                }
+            }
+        }
+        self.carried.clear();
+        self.saved = false;
+    }
+
+    /// Evaluate every listed pair: forces into the slots, the sums into `totals`.
+    pub fn forces(&mut self, w: &World, dt: f64) {
+        let chunks = self.list.slots.len().div_ceil(LUB_PAIR_CHUNK);
+        self.partial.resize(chunks, LubricationTotals::default());
+        let (law, scheme) = (&self.law, self.scheme);
+        let list = &mut self.list;
+        list.slots
+            .par_chunks_mut(LUB_PAIR_CHUNK)
+            .zip(list.roll.par_chunks_mut(LUB_PAIR_CHUNK))
+            .zip(self.partial.par_iter_mut())
+            .for_each(|((s, r), out)| {
+                *out = match scheme {
+                    NormalLubricationScheme::Maxwell => chunk::<true>(law, w, s, r, dt),
+                    NormalLubricationScheme::Explicit => chunk::<false>(law, w, s, r, dt),
+                }
+            });
+        let mut total = LubricationTotals::default();
+        for p in &self.partial {
+            total.add(p);
+        }
+        self.totals = total;
+        self.gather_loads(w);
+    }
+
+    /// Per-particle lubrication force and torque into `list.loads`, each summed over its
+    /// pairs in a fixed order (`integrate::gather`), parallel over particles.
+    fn gather_loads(&mut self, w: &World) {
+        let n = w.len();
+        let list = &self.list;
+        let mut force = std::mem::take(&mut self.list.loads.force);
+        let mut torque = std::mem::take(&mut self.list.loads.torque);
+        force.resize(n, [0.0; 3]);
+        torque.resize(n, [0.0; 3]);
+        force
+            .par_iter_mut()
+            .zip(torque.par_iter_mut())
+            .enumerate()
+            .with_min_len(LOAD_MIN_LEN)
+            .for_each(|(i, (f, t))| (*f, *t) = gather(list, w.radius[i], i));
+        self.list.loads.force = force;
+        self.list.loads.torque = torque;
+    }
+
+    /// Add the lubrication loads of the last evaluation to `loads` (the contact totals).
+    pub fn add_loads(&self, loads: &mut ParticleLoads) {
+        let (f, t) = (&self.list.loads.force, &self.list.loads.torque);
+        assert_eq!(loads.force.len(), f.len(), "loads of another world");
+        loads
+            .force
+            .par_iter_mut()
+            .zip(loads.torque.par_iter_mut())
+            .zip(f.par_iter().zip(t.par_iter()))
+            .with_min_len(LOAD_MIN_LEN)
+            .for_each(|((fc, tc), (fl, tl))| {
+                *fc = add(*fc, *fl);
+                *tc = add(*tc, *tl);
+            });
+    }
+}
+
+/// Pairs per reduction chunk of the lubrication kernel (fixed: the reduction order must not
+/// depend on the threads).
+pub const LUB_PAIR_CHUNK: usize = 2048;
+/// Particles per parallel task of the load passes (amortises rayon's task overhead).
+const LOAD_MIN_LEN: usize = 256;
+
+/// ∂f/∂δ of the normal element over one step: ν(1 − e^{−k_n Δt/ν})/Δt for the Maxwell
+/// update (→ k_n when the film is stiff, ν/Δt when it is soft), ν/Δt for the explicit dashpot.
+#[inline(always)]
+fn step_stiffness<const MAXWELL: bool>(law: &LubricatedNormal, nu: f64, dt: f64) -> f64 {
+    if MAXWELL {
+        -nu * (-law.maxwell.stiffness * dt / nu).exp_m1() / dt
+    } else {
+        nu / dt
+    }
+}
+
+/// One chunk of lubrication pairs (`MAXWELL`: the visco-elastic element, else explicit).
+fn chunk<const MAXWELL: bool>(
+    law: &LubricatedNormal,
+    w: &World,
+    slots: &mut [PairSlot],
+    roll: &mut [RollSlot],
+    dt: f64,
+) -> LubricationTotals {
+    let mut sums = LubricationTotals::default();
+    let lub = &law.lubrication;
+    for (s, r) in slots.iter_mut().zip(roll.iter_mut()) {
+        let (i, j) = (s.i as usize, s.j as usize);
+        let l = w.cell.min_image(sub(w.pos[i], w.pos[j]));
+        let (ri, rj) = (w.radius[i], w.radius[j]);
+        let a = 0.5 * (ri + rj);
+        let d = norm2(l).sqrt();
+        if !lub.in_range(d - ri - rj, a) {
+            if s.xi != [0.0; 3] || s.force != [0.0; 3] {
+                *s = PairSlot {
+                    i: s.i,
+                    j: s.j,
+                    ..Default::default()
+                };
+                r.torque = [0.0; 3];
+            }
+            continue;
+        }
+        let state = PairState {
+            l,
+            r_i: ri,
+            r_j: rj,
+            v_i: w.vel[i],
+            v_j: w.vel[j],
+            w_i: w.omega[i],
+            w_j: w.omega[j],
+            shear_rate: w.shear_rate,
+        };
+        let p = state.kinematics();
+        let (resp, f, nu): (LubricationResponse, f64, f64) = if MAXWELL {
+            let u = lub.gap(law.maxwell.fluid_gap(p.h, dot(s.xi, p.n)), a);
+            let nu = lub.normal_resistance(a, u);
+            let (resp, f) = law.respond(&p, dot(s.xi, p.n), dt);
+            (resp, f, nu)
+        } else {
+            let nu = lub.normal_resistance(a, lub.gap(p.h, a));
+            let resp = lub.respond(&p, None);
+            (resp, dot(resp.normal, p.n), nu)
+        };
+        s.xi = scale(p.n, f);
+        s.force = add(resp.normal, resp.shear);
+        let lever = scale(add(resp.torque_i, resp.torque_j), 1.0 / (ri + rj));
+        s.lever = lever;
+        r.torque = axpy(resp.torque_i, -ri, lever);
+        sums.split.add_pair(&resp, l);
+        let k = step_stiffness::<MAXWELL>(law, nu, dt);
+        sums.stiffness_yy += k * p.n[1] * p.n[1] * l[1] * l[1];
+        sums.stiffness_iso += k * d * d;
+        sums.pairs += 1.0;
+    }
+    sums
+}
+
+/// Pairs of one particle that may sit at the roughness gap at once, where the explicit
+/// resistances (tangential force, rolling and twisting torques) are largest. Every pair adds
+/// a positive damping block on its two particles, so the largest damping rate of the network
+/// is at most this many times the largest rate of one pair (x·Σ P_p x ≤ Z max‖P_p‖ |x|²),
+/// and forward Euler needs Δt < 2/(Z r_pair). The resistances fall off like ln(a/h), so only
+/// pairs near the floor count fully; 4 is the smallest value with which every run held at
+/// ε = 0.01 with all terms on (300 spheres, Iv = 0.1, examples/scenes/shear_suspension.toml:
+/// blew up at Δt = 8.8e-6 s, Z = 2; ran at 4.7e-6 s; this bound gives 3.4e-6 s).
+pub const LUBRICATED_NEIGHBOURS_AT_FLOOR: f64 = 4.0;
+/// Fraction of the bound above that Δt takes, and of the Maxwell spring's own explicit bound
+/// 2√(m*/k_n) (`MaxwellNormal::spring_dt_limit`).
+pub const LUBRICATION_DT_SAFETY: f64 = 0.8;
+
+/// Spring stiffness k_n of the Maxwell element, N/m: the contact's kn for linear springs;
+/// E·a (a the mean radius) for Hertz–Mindlin, which equals Yade's sphere–sphere kn (sheet §1.2).
+pub fn maxwell_stiffness(params: &SimParams) -> f64 {
+    match params.contact.model {
+        ElasticModel::Linear { kn, .. } => kn,
+        ElasticModel::HertzMindlin { youngs_modulus, .. } => {
+            youngs_modulus * 0.5 * params.particles.diameter
+        }
+    }
+}
+
+/// The lubricated normal law of a suspension.
+pub fn lubricated_normal(
+    params: &SimParams,
+    s: &SuspensionParams,
+) -> Result<LubricatedNormal, SimError> {
+    Ok(LubricatedNormal {
+        lubrication: s.lubrication,
+        maxwell: MaxwellNormal::new(maxwell_stiffness(params)).map_err(SimError::BadParams)?,
+    })
+}
+
+/// Largest Δt the explicit lubrication terms allow for spheres of these radii (density ρs):
+/// `LUBRICATION_DT_SAFETY` times the network bound of the lightest pair (sheet §1.7 per pair,
+/// `LUBRICATED_NEIGHBOURS_AT_FLOOR` for the network) or the Maxwell spring's; ∞ without fluid.
+pub fn timestep_limit(params: &SimParams, radii: &[f64]) -> Result<f64, SimError> {
+    let Some(s) = &params.suspension else {
+        return Ok(f64::INFINITY);
+    };
+    let law = lubricated_normal(params, s)?;
+    let r = radii.iter().cloned().fold(f64::INFINITY, f64::min);
+    let m = params.particles.density * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let lim = s.lubrication.explicit_limits(r, r, m, m);
+    // Each limit is 2/rate; the rates of the three explicit terms of one pair add up.
+    let pair_rate = 2.0 / lim.tangential + 2.0 / lim.rolling + 2.0 / lim.twisting;
+    let network = 2.0 / (LUBRICATED_NEIGHBOURS_AT_FLOOR * pair_rate);
+    let bound = network.min(law.maxwell.spring_dt_limit(0.5 * m));
+    Ok(LUBRICATION_DT_SAFETY * bound)
+}
+
+/// A fresh lubrication stage for world `w` (no history), or `None` for dry grains.
+pub fn stage_for(
+    params: &SimParams,
+    w: &World,
+    margin: f64,
+) -> Result<Option<LubricationStage>, SimError> {
+    let Some(s) = &params.suspension else {
+        return Ok(None);
+    };
+    let r_max = w.radius.iter().cloned().fold(0.0, f64::max);
+    Ok(Some(LubricationStage::new(
+        lubricated_normal(params, s)?,
+        s.normal_scheme,
+        r_max,
+        margin,
+    )))
+}
