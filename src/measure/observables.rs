@@ -258,7 +258,12 @@ mod tests {
         assert_eq!(d.pressure, 5.5);
         // τ = 2 + 0.5 + 4 + 7 = 13.5, each part the symmetrised −σxy of its tensor.
         assert_eq!(
-            (d.tau_contact, d.tau_kinetic, d.tau_lub_normal, d.tau_lub_shear),
+            (
+                d.tau_contact,
+                d.tau_kinetic,
+                d.tau_lub_normal,
+                d.tau_lub_shear
+            ),
             (2.0, 0.5, 4.0, 7.0)
         );
         let parts = d.tau_contact + d.tau_kinetic + d.tau_lub_normal + d.tau_lub_shear;

@@ -9,6 +9,12 @@ use crate::sim::contact::lubrication::{
 };
 use crate::sim::Target;
 
+/// Largest gap cut-off, in mean radii: Chèvremont's Yade law drops a lubricated pair beyond
+/// 2a (sheet §1.1, `MaxDist`). Beyond, every sphere has dozens of lubricated neighbours: the
+/// list grows like the cut-off cubed and their sum of explicit tangential resistances breaks
+/// the time-step bound of `sim::lubrication_stage` (a run at cut-off 50 blew up).
+pub const MAX_LUBRICATION_CUTOFF: f64 = 2.0;
+
 /// The interstitial fluid, validated (SI units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FluidParams {
@@ -46,6 +52,11 @@ pub fn lubrication(
         l.cutoff.unwrap_or(DEFAULT_CUTOFF),
         Range::POSITIVE,
     )?;
+    if cutoff > MAX_LUBRICATION_CUTOFF {
+        return Err(format!(
+            "lubrication.cutoff must be at most {MAX_LUBRICATION_CUTOFF} mean radii (lubrication is a near-neighbour force), got {cutoff}"
+        ));
+    }
     let tangential = match l.tangential {
         TangentialLubricationName::FrankelAcrivos => TangentialLubrication::FrankelAcrivos,
         TangentialLubricationName::JeffreyOnishi => TangentialLubrication::JeffreyOnishi,

@@ -19,10 +19,10 @@
 
 use super::contact::lubricated_pair::{LubricatedNormal, LubricationSums, PairState};
 use super::contact::lubrication::LubricationResponse;
+use super::contact::maxwell::MaxwellNormal;
 use super::integrate::gather;
 use super::loads::ParticleLoads;
 use super::neighbour::{PairList, PairSlot, RollSlot};
-use super::contact::maxwell::MaxwellNormal;
 use super::params::{ElasticModel, NormalLubricationScheme, SimParams, SuspensionParams};
 use super::simulation::SimError;
 use super::vec3::*;

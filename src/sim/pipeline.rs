@@ -236,9 +236,10 @@ impl Pipeline {
         let reach = self.list.reach(w);
         let moved = 2.0 * kin.max_disp2.sqrt() + (self.strain_since + self.dilation_since) * reach;
         let affine = self.strain_since + self.dilation_since;
-        let lub_moved = self.lub.as_ref().is_some_and(|l| {
-            l.needs_rebuild(w, kin.max_disp2.sqrt(), affine)
-        });
+        let lub_moved = self
+            .lub
+            .as_ref()
+            .is_some_and(|l| l.needs_rebuild(w, kin.max_disp2.sqrt(), affine));
         if moved > self.list.skin || lub_moved {
             self.rebuild(w, true);
         }
@@ -291,8 +292,7 @@ impl Pipeline {
             Control::NormalStress(b) => {
                 let s = self.stress(w);
                 let stiffness_yy = self.stiffness_sums().0;
-                self.smoothed_stiffness =
-                    b.smooth(self.smoothed_stiffness, stiffness_yy / v, dt);
+                self.smoothed_stiffness = b.smooth(self.smoothed_stiffness, stiffness_yy / v, dt);
                 [
                     0.0,
                     b.strain_rate(s[1][1], self.smoothed_stiffness, w.cell.l[1], phi),
