@@ -7,7 +7,6 @@
 
 use rheocal::sim::presets;
 use rheocal::sim::*;
-use std::time::Instant;
 
 const N: usize = 2000;
 const PRESSURE: f64 = 1000.0;
@@ -17,14 +16,6 @@ fn params(cohesion: Option<CohesionModel>) -> SimParams {
     p.contact.cohesion = cohesion.map(|model| CohesionParams { model, pairs: None });
     p.run.threads = 1;
     p
-}
-
-/// Particle-steps per second over `steps` steps of shear.
-fn measure(sim: &mut Simulation, steps: u64) -> f64 {
-    let strain = steps as f64 * sim.timestep() * sim.world().shear_rate;
-    let t = Instant::now();
-    sim.run_shear(strain, strain, &mut |_| {}).unwrap();
-    sim.particle_count() as f64 * steps as f64 / t.elapsed().as_secs_f64()
 }
 
 fn main() {
@@ -66,7 +57,7 @@ fn main() {
     let mut rates = vec![Vec::new(); models.len()];
     for _round in 0..2 {
         for (k, sim) in sims.iter_mut().enumerate() {
-            rates[k].push(measure(sim, steps));
+            rates[k].push(sim.shear_speed(steps).unwrap());
         }
     }
     let best = |r: &[f64]| r.iter().cloned().fold(0.0, f64::max);

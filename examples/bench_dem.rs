@@ -20,14 +20,6 @@ fn params(count: usize, hertz: bool) -> SimParams {
     presets::dense_shear(count, model, 1000.0, 0.05, 1)
 }
 
-/// Particle-steps per second over `steps` steps of shear.
-fn measure(sim: &mut Simulation, steps: u64) -> f64 {
-    let strain = steps as f64 * sim.timestep() * sim.world().shear_rate;
-    let t = Instant::now();
-    sim.run_shear(strain, strain, &mut |_| {}).unwrap();
-    sim.particle_count() as f64 * steps as f64 / t.elapsed().as_secs_f64()
-}
-
 fn main() {
     let steps: u64 = std::env::args()
         .nth(1)
@@ -60,7 +52,7 @@ fn main() {
             sim.run_shear(0.1, 0.1, &mut |_| {}).unwrap();
             for threads in [1usize, 2, 1, 2] {
                 sim.set_threads(threads).unwrap();
-                let rate = measure(&mut sim, steps);
+                let rate = sim.shear_speed(steps).unwrap();
                 let z = sim.sample_now().unwrap().coordination;
                 let pairs = sim.pair_list().len() as f64 / n as f64;
                 let name = if hertz { "hertz-mindlin" } else { "linear" };

@@ -1,6 +1,6 @@
 //! Two spheres pushed together by a constant force through the engine's own lubrication
-//! stage (pair list, Maxwell history, kernel) and integrator (`integrate::advance` gathering
-//! both lists): the fluid gap must follow the Reynolds squeeze film of seed 000 eq. 3,
+//! stage (pair list, Maxwell history, kernel, per-particle loads) and integrator
+//! (`integrate::advance`): the fluid gap must follow the Reynolds squeeze film of seed 000 eq. 3,
 //! F = (3/2) π η a² (−u̇)/u ⇒ u(t) = u₀ exp(−2F t/(3π η a²)), to 1 %, at a step where the
 //! explicit dashpot F = ν(h)·vn diverges once the gap falls below (3/2)πηa²Δt/(2m*).
 
@@ -8,9 +8,8 @@ use rheocal::sim::cell::LeesEdwardsCell;
 use rheocal::sim::contact::lubricated_pair::LubricatedNormal;
 use rheocal::sim::contact::lubrication::{Lubrication, TangentialLubrication};
 use rheocal::sim::contact::maxwell::{explicit_dt_limit, MaxwellNormal};
-use rheocal::sim::integrate::{advance, BothLists};
+use rheocal::sim::integrate::advance;
 use rheocal::sim::lubrication_stage::LubricationStage;
-use rheocal::sim::neighbour::PairList;
 use rheocal::sim::world::World;
 use rheocal::sim::NormalLubricationScheme;
 use std::f64::consts::PI;
@@ -73,8 +72,6 @@ fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
     // Start on the quasi-steady film: each sphere moves in at half the closing rate F/ν(u₀).
     let v = 0.5 * FORCE / nu(U0);
     w.vel = vec![[0.0, v, 0.0], [0.0, -v, 0.0]];
-    let mut contact = PairList::new(0.15 * A, false);
-    contact.build(&w);
     let mut stage = LubricationStage::new(law, scheme, A, 0.15 * A);
     stage.build(&w);
     assert_eq!(stage.list.len(), 1);
@@ -88,11 +85,8 @@ fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
         // the same leapfrog step as the lubrication force (before the drift).
         w.vel[0][1] += FORCE * DT / m;
         w.vel[1][1] -= FORCE * DT / m;
-        let both = BothLists {
-            contact: &contact,
-            lubrication: &stage.list,
-        };
-        advance(&mut w, &both, &mut disp, &mut partial, DT);
+        // The spheres never touch: the lubrication loads are all the loads.
+        advance(&mut w, &stage.list, &mut disp, &mut partial, DT);
         let h = w.pos[1][1] - w.pos[0][1] - 2.0 * A;
         let f = -stage.list.slots[0].xi[1];
         let u = match scheme {

@@ -5,7 +5,7 @@
 //! φm = 0.585; research/laws.md §5) and the stress split of seed 000 (lubrication takes over
 //! the shear stress as Iv grows; Boyer's contact and hydrodynamic parts cross at Iv ≈ 0.14).
 //!
-//! CI-sized: 200 spheres, strain 3.5 averaged from 2 (φ relaxes within ~2 strains).
+//! CI-sized: 200 spheres; strain 3.5 averaged from 2 at Iv = 0.1, 6 from 3 at Iv = 0.3.
 
 use rheocal::measure::suspension::{suspension_numbers, SuspensionNumbers};
 use rheocal::measure::{analyse, Grains, Rheology};
@@ -66,8 +66,9 @@ fn ci_suspension_follows_boyer_mu_and_phi_and_lubrication_takes_over_the_shear_s
     let boyer = BoyerMu::new(0.32, 0.7, 0.005, 0.585).unwrap();
     let boyer_phi = BoyerPhi::new(0.585).unwrap();
     let mut shares = Vec::new();
-    for iv in [0.1, 0.3] {
-        let (r, n) = run(iv, 200, 3.5, 2.0);
+    // (Iv, strain, start of the average): the dilation to φ(0.3) takes longer in strain.
+    for (iv, strain, steady) in [(0.1, 3.5, 2.0), (0.3, 6.0, 3.0)] {
+        let (r, n) = run(iv, 200, strain, steady);
         let iv_run = n.viscous_number.value;
         let (mu_b, phi_b) = (boyer.eval(iv_run), boyer_phi.eval(iv_run));
         let share = lubrication_share(&r);

@@ -212,9 +212,9 @@ impl LubricationStage {
     /// pairs in a fixed order (`integrate::gather`), parallel over particles.
     fn gather_loads(&mut self, w: &World) {
         let n = w.len();
-        let list = &self.list;
         let mut force = std::mem::take(&mut self.list.loads.force);
         let mut torque = std::mem::take(&mut self.list.loads.torque);
+        let list = &self.list;
         force.resize(n, [0.0; 3]);
         torque.resize(n, [0.0; 3]);
         force

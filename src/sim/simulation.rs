@@ -230,6 +230,23 @@ impl Simulation {
         self.pipe.lub.is_some()
     }
 
+    /// Particle-steps per second of `steps` shear steps at the scene's rate (benchmarks;
+    /// the wall-clock time of this call only).
+    pub fn shear_speed(&mut self, steps: u64) -> Result<f64, SimError> {
+        let strain = steps as f64 * self.dt * self.params.control.shear_rate;
+        let t = Instant::now();
+        self.run_shear(strain, strain, &mut |_| {})?;
+        Ok(self.particle_count() as f64 * steps as f64 / t.elapsed().as_secs_f64())
+    }
+
+    /// Pairs inside the lubrication cut-off at the last force evaluation (0 for dry grains).
+    pub fn lubrication_pair_count(&self) -> usize {
+        self.pipe
+            .lub
+            .as_ref()
+            .map_or(0, |l| l.totals.pairs as usize)
+    }
+
     /// Number of particles.
     pub fn particle_count(&self) -> usize {
         self.world.len()
