@@ -414,6 +414,13 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
     let fluid = suspension::fluid(cfg.fluid.as_ref())?;
     let lubrication = suspension::lubrication(cfg.lubrication.as_ref(), fluid.as_ref())?;
     let walled = cfg.cell.kind == CellKindName::WallShear;
+    if walled && lubrication.is_some() {
+        // The lubrication stage has been validated in the Lees–Edwards cell only: the wall
+        // particles' imposed motion and the wall stress do not see the lubrication forces.
+        return Err(
+            "lubrication: runs only in cell.kind = \"periodic-shear\" (not yet with walls)".into(),
+        );
+    }
     let (cell, control, inertial_number) = if walled {
         let (cell, control) = wall_shear::resolve(cfg, &particles)?;
         (cell, control, None)
