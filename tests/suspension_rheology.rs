@@ -118,3 +118,85 @@ fn ci_suspension_follows_boyer_mu_and_phi_and_lubrication_takes_over_the_shear_s
     assert!(shares[1] > shares[0], "{shares:?}");
     assert!(shares[1] > 0.5, "{shares:?}");
 }
+
+/// Stability where the naive scheme fails: at roughness ε = 1e-3 the explicit normal dashpot
+/// needs Δt < 2m*/ν(εa) ≈ 0.89 ρs a² ε/η_f (sheet §1.7), ten times below the step the
+/// contact and the explicit tangential terms allow. Sheared there, the explicit scheme blows
+/// up; the Maxwell element stays bounded (finite, no runaway, P and μ of the order of the
+/// ε = 0.01 run).
+#[test]
+fn maxwell_stays_bounded_at_a_roughness_where_the_explicit_normal_dashpot_blows_up() {
+    use rheocal::sim::contact::maxwell::explicit_dt_limit;
+    use rheocal::sim::NormalLubricationScheme;
+    let shear = |scheme: NormalLubricationScheme| {
+        let mut p = scene();
+        let s = p.suspension.as_mut().unwrap();
+        s.lubrication.roughness = 1e-3;
+        s.normal_scheme = scheme;
+        p.particles.count = 200;
+        p.control.shear_rate = 0.3 * 100.0 / s.lubrication.viscosity;
+        p.run.threads = 1;
+        let mut sim = Simulation::new(&p).unwrap();
+        sim.prepare().unwrap();
+        let lub = p.suspension.unwrap().lubrication;
+        let r_min = sim
+            .world()
+            .radius
+            .iter()
+            .cloned()
+            .fold(f64::INFINITY, f64::min);
+        let m_eff = 0.5 * p.particles.density * 4.0 / 3.0 * std::f64::consts::PI * r_min.powi(3);
+        let limit = explicit_dt_limit(m_eff, lub.normal_resistance(r_min, lub.roughness * r_min));
+        let dt = sim.timestep();
+        let mut samples = Vec::new();
+        let result = sim.run_shear(1.0, 0.02, &mut |s| samples.push(s.clone()));
+        (dt, limit, result, samples)
+    };
+    let (dt, limit, result, samples) = shear(NormalLubricationScheme::Maxwell);
+    eprintln!("ε = 1e-3: Δt = {dt:.3e} s, explicit normal limit 2m*/ν(εa) = {limit:.3e} s");
+    assert!(dt > 5.0 * limit, "Δt {dt} vs explicit limit {limit}");
+    result.expect("the Maxwell element runs at this step");
+    let late: Vec<_> = samples.iter().filter(|s| s.strain > 0.5).collect();
+    let p_mean = late.iter().map(|s| s.stress()[1][1]).sum::<f64>() / late.len() as f64;
+    let mu_mean = late.iter().map(|s| s.friction()).sum::<f64>() / late.len() as f64;
+    eprintln!("Maxwell: P = {p_mean:.1} Pa (imposed 100), μ = {mu_mean:.3} over strain 0.5–1");
+    assert!(samples.iter().all(|s| s.kinetic_energy.is_finite()));
+    assert!(p_mean > 50.0 && p_mean < 400.0, "P {p_mean}");
+    assert!(mu_mean > 0.5 && mu_mean < 3.0, "μ {mu_mean}");
+
+    let (_, _, result, samples) = shear(NormalLubricationScheme::Explicit);
+    let blew_up = match &result {
+        Err(e) => {
+            eprintln!("explicit: {e}");
+            true
+        }
+        Ok(_) => samples
+            .iter()
+            .any(|s| !s.stress()[1][1].is_finite() || s.stress()[1][1] > 1e3 * 100.0),
+    };
+    assert!(
+        blew_up,
+        "the explicit dashpot should blow up at Δt = {dt:e}"
+    );
+}
+
+/// The lubrication kernel, its loads and its stress sums are reduced in a fixed order: the
+/// same lubricated run on 1 and 2 threads gives bit-identical samples.
+#[test]
+fn lubricated_runs_do_not_depend_on_the_thread_count() {
+    let run_on = |threads: usize| {
+        let mut p = scene();
+        p.particles.count = 150;
+        p.run.threads = threads;
+        let mut sim = Simulation::new(&p).unwrap();
+        sim.prepare().unwrap();
+        let mut samples = Vec::new();
+        sim.run_shear(0.2, 0.02, &mut |s| samples.push(s.clone()))
+            .unwrap();
+        samples
+    };
+    let (one, two) = (run_on(1), run_on(2));
+    assert!(one.len() >= 10);
+    assert!(one.last().unwrap().stress_lub_normal[1][1] > 0.0);
+    assert_eq!(one, two);
+}
