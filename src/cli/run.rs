@@ -5,6 +5,7 @@
 //! wall-shear scene also writes its coarse-grained profiles and wall figures (`run_walls`).
 
 use super::CliError;
+use rheocal::measure::mixture::small_neighbour_histogram;
 use rheocal::measure::observables::{derive, primitives};
 use rheocal::measure::suspension::suspension_numbers;
 use rheocal::measure::{analyse, pressure_warning, timeseries, Estimate, Grains, Rheology};
@@ -273,6 +274,9 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
         quiet,
     };
     let mut recorder = None;
+    // A two-species mixture: the small-neighbour distribution around the large species.
+    let pair = super::run_walls::large_and_small(p);
+    let mut neighbours: Vec<(f64, Vec<u64>)> = Vec::new();
     let report = match sim.wall_layout() {
         Some(lay) => {
             let (mut rec, snapshots) = super::run_walls::recorder(scene, &lay, sim.world());
@@ -282,10 +286,13 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
                 p.run.sample_strain,
                 snapshots,
                 &mut |w, l| rec_cell.borrow_mut().snapshot(w, l, &lay),
-                &mut |s| {
+                &mut |s, w| {
                     progress.tick(s.strain);
                     samples.push(s.clone());
                     rec_cell.borrow_mut().close_sample(s.strain);
+                    if let Some([large, small]) = pair {
+                        neighbours.push((s.strain, small_neighbour_histogram(w, large, small)));
+                    }
                 },
             );
             recorder = Some((rec, lay));
@@ -334,6 +341,7 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
     let mut s = summary(scene, &rheology, &figures);
     if let (Some((rec, lay)), Value::Object(m)) = (&recorder, &mut s) {
         super::run_walls::write_outputs(out, scene, &samples, rec, lay, &rheology, m)?;
+        super::run_walls::write_neighbours(out, scene, &neighbours, rheology.steady_strain, m)?;
     }
     write_atomic(&out.join("summary.json"), &format!("{s:#}\n"))?;
     for w in &rheology.warnings {

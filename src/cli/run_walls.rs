@@ -4,11 +4,13 @@
 //! (one per output interval of strain, listed in `DIR/profiles/index.csv`), and the summary
 //! keys `granular_flux`, `wall_velocity`, `wall_shear_stress`, `wall_normal_stress`,
 //! `bottom_normal_stress` and `gap` (each with its `_err`), and the cell's `wall_area`,
-//! `size_xz`, `grain_mass`, `wall_particles` (per wall) and `profile_bin_width`.
+//! `size_xz`, `grain_mass`, `wall_particles` (per wall) and `profile_bin_width`; for a
+//! two-species mixture `DIR/small_neighbours.csv` and `small_neighbours_mean`.
 
 use super::run::{put, write_atomic};
 use super::CliError;
 use rheocal::measure::cg_kernel::Kernel;
+use rheocal::measure::mixture::{add_histogram, histogram_mean};
 use rheocal::measure::profile::ProfileRow;
 use rheocal::measure::wall_profiles::{wall_figures, ProfileRecorder};
 use rheocal::measure::Rheology;
@@ -126,5 +128,43 @@ pub fn write_outputs(
     m.insert("grain_mass".into(), json!(lay.grain_mass));
     m.insert("wall_particles".into(), json!(lay.per_wall));
     m.insert("profile_bin_width".into(), json!(rec.bin_width()));
+    Ok(())
+}
+
+/// The (large, small) species of a two-species mixture, by diameter.
+pub fn large_and_small(p: &rheocal::sim::SimParams) -> Option<[u8; 2]> {
+    match p.particles.species.as_slice() {
+        [a, b] if a.diameter >= b.diameter => Some([0, 1]),
+        [_, _] => Some([1, 0]),
+        _ => None,
+    }
+}
+
+/// Write `DIR/small_neighbours.csv` (k, large particles with k small neighbours summed over the
+/// steady samples, fraction) and the summary's `small_neighbours_mean` (seed 002 fig. 4.5).
+pub fn write_neighbours(
+    out: &Path,
+    scene: &Scene,
+    per_sample: &[(f64, Vec<u64>)],
+    steady: f64,
+    m: &mut Map<String, Value>,
+) -> Result<(), CliError> {
+    if per_sample.is_empty() {
+        return Ok(());
+    }
+    let mut hist = Vec::new();
+    for (_, h) in per_sample.iter().filter(|(s, _)| *s >= steady) {
+        add_histogram(&mut hist, h);
+    }
+    let total: u64 = hist.iter().sum();
+    let mut text = format!(
+        "# {} strain [{steady}, end)\nk,count,fraction\n",
+        super::run::provenance(scene)
+    );
+    for (k, c) in hist.iter().enumerate() {
+        text.push_str(&format!("{k},{c},{}\n", *c as f64 / total.max(1) as f64));
+    }
+    write_atomic(&out.join("small_neighbours.csv"), &text)?;
+    m.insert("small_neighbours_mean".into(), json!(histogram_mean(&hist)));
     Ok(())
 }

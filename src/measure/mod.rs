@@ -22,10 +22,12 @@
 //! * **Time series** (`timeseries`): the per-sample values as CSV.
 //! * **Wall-shear cells** (`wall_profiles`): coarse-grained profiles (`profile`, `cg_kernel`)
 //!   per sample, averaged over the steady window; granular flux and wall stresses.
+//! * **Mixtures** (`mixture`): the distribution of small neighbours around large particles.
 
 pub mod autocorr;
 pub mod blocks;
 pub mod cg_kernel;
+pub mod mixture;
 pub mod observables;
 pub mod profile;
 pub mod rheology;

@@ -55,6 +55,7 @@ mod tests {
                 diameter: 1e-3,
                 polydispersity: 0.0,
                 density: 2500.0,
+                species: Vec::new(),
             },
             contact: ContactParams {
                 model,

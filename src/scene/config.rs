@@ -1,6 +1,7 @@
 //! The scene file as written: serde structs mirroring the TOML sections one to one
 //! (`[particles]`, `[contact]`, `[cell]`, `[control]`, `[run]`, `[measure]`, `[fluid]`,
-//! `[lubrication]`, `[cohesion]`, `[gravity]`, `[profiles]`), unknown keys denied.
+//! `[lubrication]`, `[cohesion]`, `[gravity]`, `[profiles]`, `[[species]]`, `[[pair]]`,
+//! `[mixture]`), unknown keys denied.
 //! Nothing is checked or resolved here beyond the types; `validate` turns a `SceneConfig`
 //! into the engine's plain `SimParams`.
 
@@ -36,6 +37,15 @@ pub struct SceneConfig {
     /// Optional: coarse-grained profiles along y (wall-shear cells only).
     #[serde(default)]
     pub profiles: Option<ProfilesConfig>,
+    /// Optional: the species of a mixture (`scene::species`).
+    #[serde(default)]
+    pub species: Option<Vec<super::species::SpeciesConfig>>,
+    /// Optional: the pair table of the species (which pairs are cohesive).
+    #[serde(default)]
+    pub pair: Option<Vec<super::species::PairConfig>>,
+    /// Optional: number and size ratio of a two-species mixture (sweepable).
+    #[serde(default)]
+    pub mixture: Option<super::species::MixtureConfig>,
 }
 
 /// `[gravity]`.

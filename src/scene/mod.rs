@@ -13,6 +13,7 @@ pub mod diagnose;
 pub mod error;
 pub mod hash;
 pub mod plan;
+pub mod species;
 pub mod suggest;
 pub mod suspension;
 pub mod sweep;

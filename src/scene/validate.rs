@@ -83,11 +83,24 @@ pub fn mean_cube_factor(polydispersity: f64) -> f64 {
     1.0 + polydispersity * polydispersity
 }
 
+/// Expected solid volume of the grains (one species or the mixture), m³.
+pub fn expected_solid_volume(p: &ParticleParams) -> f64 {
+    let one = |n: usize, d: f64, w: f64| {
+        n as f64 * std::f64::consts::PI / 6.0 * d.powi(3) * mean_cube_factor(w)
+    };
+    if p.species.is_empty() {
+        one(p.count, p.diameter, p.polydispersity)
+    } else {
+        p.species
+            .iter()
+            .map(|s| one(s.count, s.diameter, s.polydispersity))
+            .sum()
+    }
+}
+
 /// Edge lengths of the cell holding `p` at solid fraction `phi` with edge ratios `aspect`.
 pub fn cell_edges(p: &ParticleParams, phi: f64, aspect: [f64; 3]) -> [f64; 3] {
-    let solid = p.count as f64 * std::f64::consts::PI / 6.0
-        * p.diameter.powi(3)
-        * mean_cube_factor(p.polydispersity);
+    let solid = expected_solid_volume(p);
     let scale = (solid / phi / (aspect[0] * aspect[1] * aspect[2])).cbrt();
     aspect.map(|a| a * scale)
 }
@@ -136,6 +149,7 @@ fn particles(cfg: &SceneConfig) -> Result<ParticleParams, String> {
             Range::closed_open(0.0, 1.0),
         )?,
         density: check("particles.density", p.density, Range::POSITIVE)?,
+        species: Vec::new(),
     })
 }
 
@@ -410,7 +424,15 @@ fn run(
 /// Validate a parsed scene; relative paths are taken from `base_dir` (the scene's folder).
 pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> {
     let mut warnings = Vec::new();
-    let particles = particles(cfg)?;
+    let mut particles = particles(cfg)?;
+    let (species, cohesive_pairs) = super::species::resolve(
+        cfg.species.as_deref(),
+        cfg.mixture.as_ref(),
+        cfg.pair.as_deref(),
+        particles.count,
+        cfg.cohesion.is_some(),
+    )?;
+    particles.species = species;
     let fluid = suspension::fluid(cfg.fluid.as_ref())?;
     let lubrication = suspension::lubrication(cfg.lubrication.as_ref(), fluid.as_ref())?;
     let walled = cfg.cell.kind == CellKindName::WallShear;
@@ -433,7 +455,10 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         Target::Pressure(p) => Some(p),
         Target::SolidFraction(_) => None,
     };
-    let (contact, stiffness_ratio) = contact(cfg, pressure, particles.diameter)?;
+    let (mut contact, stiffness_ratio) = contact(cfg, pressure, particles.diameter)?;
+    if let (Some(c), Some(pairs)) = (contact.cohesion.as_mut(), cohesive_pairs) {
+        c.pairs = Some(pairs);
+    }
     let profiles = wall_shear::profiles(cfg, particles.diameter)?;
     let (run, checkpoint_strain) = run(cfg, base_dir, &mut warnings)?;
     let suspension = match (lubrication, fluid.as_ref()) {

@@ -5,7 +5,7 @@
 
 use super::checks::{check, Range};
 use super::config::{CellKindName, KernelName, SceneConfig};
-use super::validate::{mean_cube_factor, PHI_RANDOM_CLOSE};
+use super::validate::{expected_solid_volume, PHI_RANDOM_CLOSE};
 use crate::measure::cg_kernel::Kernel;
 use crate::sim::{
     CellKind, CellParams, ControlParams, ParticleParams, Target, WallDrive, WallLoad,
@@ -143,7 +143,14 @@ pub fn resolve(
     }
     // A triangular lattice hole admits a sphere of diameter 2 (s/√3 − D/2).
     let hole = 2.0 * (s / 3f64.sqrt() - 0.5 * dw);
-    let d_min = d * (1.0 - p.polydispersity);
+    let d_min = if p.species.is_empty() {
+        d * (1.0 - p.polydispersity)
+    } else {
+        p.species
+            .iter()
+            .map(|s| s.diameter * (1.0 - s.polydispersity))
+            .fold(f64::INFINITY, f64::min)
+    };
     if hole >= d_min {
         return Err(format!(
             "cell.wall_spacing = {s} m leaves holes in the wall lattice that grains of diameter {d_min:.3e} m fall through (hole {hole:.3e} m); lower the spacing towards the wall particle diameter"
@@ -182,9 +189,7 @@ pub fn resolve(
     };
     let (nx, nz) = crate::sim::walls::lattice_counts(&wp);
     let area = nx as f64 * s * nz as f64 * 0.5 * 3f64.sqrt() * s;
-    let solid = p.count as f64 * std::f64::consts::PI / 6.0
-        * d.powi(3)
-        * mean_cube_factor(p.polydispersity);
+    let solid = expected_solid_volume(p);
     let phi_fill = solid / (area * gap);
     let target = match load {
         WallLoad::Pressure(pr) => Target::Pressure(pr),

@@ -42,7 +42,7 @@ pub struct SuspensionParams {
     pub normal_scheme: NormalLubricationScheme,
 }
 
-/// One species of spheres (more species come with the cohesion issue).
+/// The grains: one species, or a mixture of `species`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ParticleParams {
     pub count: usize,
@@ -52,6 +52,21 @@ pub struct ParticleParams {
     pub polydispersity: f64,
     /// Intrinsic grain density ρs, kg/m³.
     pub density: f64,
+    /// Species of a mixture (index = `World::species`); empty for one species of the sizes
+    /// above. With species, `count` is their total and `diameter` the reference diameter d.
+    #[serde(default)]
+    pub species: Vec<SpeciesParams>,
+}
+
+/// One species of a mixture.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SpeciesParams {
+    pub name: String,
+    /// Mean diameter, m; diameters uniform in diameter·(1 ± polydispersity).
+    pub diameter: f64,
+    pub polydispersity: f64,
+    /// Number of particles of this species.
+    pub count: usize,
 }
 
 /// The normal/tangential elastic model of a contact.

@@ -168,12 +168,29 @@ pub fn validate(p: &SimParams) -> Result<(), SimError> {
     Ok(())
 }
 
-/// Radii of `particles.count` grains, diameters uniform in d(1 ± polydispersity).
-pub fn draw_radii(rng: &mut Rng, p: &SimParams) -> Vec<f64> {
-    let (d, w) = (p.particles.diameter, p.particles.polydispersity);
-    (0..p.particles.count)
-        .map(|_| 0.5 * d * (1.0 + w * (2.0 * rng.uniform() - 1.0)))
-        .collect()
+/// Radii of `particles.count` grains, diameters uniform in d(1 ± polydispersity), and their
+/// species: one species (all 0), or each species' count in turn, largest diameter first
+/// (random sequential addition places the large spheres while there is room).
+pub fn draw_radii(rng: &mut Rng, p: &SimParams) -> (Vec<f64>, Vec<u8>) {
+    let pp = &p.particles;
+    if pp.species.is_empty() {
+        let (d, w) = (pp.diameter, pp.polydispersity);
+        let r = (0..pp.count)
+            .map(|_| 0.5 * d * (1.0 + w * (2.0 * rng.uniform() - 1.0)))
+            .collect();
+        return (r, vec![0; pp.count]);
+    }
+    let mut order: Vec<usize> = (0..pp.species.len()).collect();
+    order.sort_by(|&a, &b| pp.species[b].diameter.total_cmp(&pp.species[a].diameter));
+    let (mut radius, mut species) = (Vec::new(), Vec::new());
+    for k in order {
+        let s = &pp.species[k];
+        for _ in 0..s.count {
+            radius.push(0.5 * s.diameter * (1.0 + s.polydispersity * (2.0 * rng.uniform() - 1.0)));
+            species.push(k as u8);
+        }
+    }
+    (radius, species)
 }
 
 /// Positions without overlap for spheres of `radius` in `cell`, y drawn in
@@ -212,7 +229,7 @@ pub fn place_between(
 pub fn insert_random(p: &SimParams) -> Result<World, SimError> {
     let mut rng = Rng::new(p.run.seed);
     let n = p.particles.count;
-    let radius = draw_radii(&mut rng, p);
+    let (radius, species) = draw_radii(&mut rng, p);
     let solid: f64 = radius
         .iter()
         .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
@@ -254,7 +271,9 @@ pub fn insert_random(p: &SimParams) -> Result<World, SimError> {
             }
         }
     }
-    Ok(World::new(cell, pos, radius, p.particles.density))
+    let mut world = World::new(cell, pos, radius, p.particles.density);
+    world.species = species;
+    Ok(world)
 }
 
 /// A hash grid of cell width ≥ 2 R_max for the insertion: an overlap can only be with a

@@ -41,6 +41,7 @@ pub fn dense_shear(
             diameter: DIAMETER,
             polydispersity: 0.1,
             density: DENSITY,
+            species: Vec::new(),
         },
         contact: ContactParams {
             model,

@@ -12,7 +12,8 @@
 //!
 //! Non-periodicity in y without touching the periodic cell: the Lees–Edwards cell (offset 0,
 //! γ̇ = 0) is made taller than twice the wall-to-wall span, so a minimum image never crosses
-//! the empty band above the top wall; the top wall may rise until `MAX_SPAN_FRACTION` Ly.
+//! the empty band above the top wall; the top wall may rise until
+//! `MIN_HALF_CELL_MARGIN_DIAMETERS` wall diameters below Ly/2.
 
 use super::cell::LeesEdwardsCell;
 use super::neighbour::PairList;
@@ -31,9 +32,9 @@ pub const WALL_SPEED_CAP: f64 = 0.1;
 /// plus `WALL_BAND_DIAMETERS` wall diameters: a minimum image then never crosses the band.
 pub const CELL_HEIGHT_SPANS: f64 = 2.0;
 pub const WALL_BAND_DIAMETERS: f64 = 4.0;
-/// The run stops with an error if the wall-to-wall span exceeds this fraction of Ly (the
-/// minimum image would start to pair grains across the empty band).
-pub const MAX_SPAN_FRACTION: f64 = 0.45;
+/// The run stops with an error if the wall-to-wall span comes closer than this many wall
+/// diameters to Ly/2 (the minimum image would start to pair particles across the band).
+pub const MIN_HALF_CELL_MARGIN_DIAMETERS: f64 = 1.0;
 
 /// Where the walls are.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,7 +84,7 @@ pub fn insert_between_walls(
     wp: &WallShearParams,
 ) -> Result<(World, WallLayout), SimError> {
     let mut rng = Rng::new(p.run.seed);
-    let radius = draw_radii(&mut rng, p);
+    let (radius, mut species) = draw_radii(&mut rng, p);
     let (nx, nz) = lattice_counts(wp);
     let s = wp.wall_spacing;
     let row = 0.5 * 3f64.sqrt() * s;
@@ -109,6 +110,10 @@ pub fn insert_between_walls(
     let top = lattice(nx, nz, s, row, top_y);
     let per_wall = bottom.len();
     let mut kind = vec![GRAIN; pos.len()];
+    // Wall particles get a species of their own past the grains' (so a cohesion pair table
+    // leaves them dry); with one species they share the grains' (cohesion between all pairs).
+    let wall_species = p.particles.species.len() as u8;
+    species.resize(pos.len() + 2 * bottom.len(), wall_species);
     let mut all_r = radius;
     for (k, w) in [(BOTTOM_WALL, bottom), (TOP_WALL, top)] {
         kind.extend(std::iter::repeat_n(k, w.len()));
@@ -118,6 +123,7 @@ pub fn insert_between_walls(
     let rho = p.particles.density;
     let mut world = World::new(cell, pos, all_r, rho);
     world.kind = kind;
+    world.species = species;
     world.walls = Some(WallMotion {
         top_velocity: [0.0; 3],
         gravity: wp.gravity,
@@ -216,12 +222,13 @@ pub fn drive_top_wall(
     v[2] = 0.0;
     m.top_velocity = v;
     m.top_y += v[1] * dt;
-    if m.top_y - m.bottom_y > MAX_SPAN_FRACTION * ly {
+    let max_span = 0.5 * ly - MIN_HALF_CELL_MARGIN_DIAMETERS * lay.diameter;
+    if m.top_y - m.bottom_y > max_span {
         return Err(SimError::BlowUp {
             step: w.steps,
             particle: 0,
             what: format!(
-                "the top wall rose to a span of {:.3e} m, beyond {MAX_SPAN_FRACTION} of the cell height {ly:.3e} m: the grains dilated far more than a dense flow does (normal load too small for the drive?)",
+                "the top wall rose to a span of {:.3e} m, beyond {max_span:.3e} m (half the cell height less a wall diameter): the grains dilated far more than a dense flow does (normal load too small for the drive?)",
                 m.top_y - m.bottom_y
             ),
         });
