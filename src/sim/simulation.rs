@@ -216,8 +216,13 @@ impl Simulation {
         Ok(())
     }
 
-    /// A fresh lubrication stage for the current world (none for dry grains).
+    /// A fresh lubrication stage for the current world. Dry grains have none and keep their
+    /// pipeline as it is (no extra force evaluation: a dry run is the same as without fluid
+    /// code, step for step).
     fn reset_lubrication(&mut self) -> Result<(), SimError> {
+        if self.params.suspension.is_none() {
+            return Ok(());
+        }
         let margin = self.pipe.list.skin;
         self.pipe.lub = stage_for(&self.params, &self.world, margin)?;
         self.pipe.invalidate();
