@@ -2,7 +2,7 @@
 //! dense dry frictional spheres in periodic shear (`examples/demo_sweep.toml`, written out
 //! beside the results so a user can copy it), the fits of `jop`, `hm` and `barker` to μ(I)
 //! ranked by AIC and of `phi-hyperbolic` to Φ(I), the fitted laws exported as standalone
-//! Rust, C and Fortran modules, and SVG plots — all into `./rheocal-out/` (or `--out`).
+//! Rust, C and Fortran modules, and SVG + PNG plots — all into `./rheocal-out/` (or `--out`).
 
 use super::sweep;
 use super::CliError;
@@ -416,7 +416,7 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         );
     }
     println!(
-        "\nWrote: {} (rows), {}/*.toml (calibrations), {} exported files under {}, plots:",
+        "\nWrote: {} (rows), {}/*.toml (calibrations), {} exported files under {}, plots (each with a .png beside it):",
         csv_path.display(),
         params_dir.display(),
         exported.len(),

@@ -1,7 +1,8 @@
 //! The wall-shear part of `rheocal run`: the profile recorder hung on the engine's sample
 //! hook, and the outputs it adds — `DIR/profile.csv` (the coarse-grained profile averaged over
 //! the steady window, rows between the inner wall surfaces), `DIR/profiles/profile_KKK.csv`
-//! (one per output interval of strain, listed in `DIR/profiles/index.csv`), and the summary
+//! (one per output interval of strain, listed in `DIR/profiles/index.csv`), the figure
+//! `DIR/profile.svg` and `.png` (vx, φ, μ, I of the steady profile against y/d), and the summary
 //! keys `granular_flux`, `wall_velocity`, `wall_shear_stress`, `wall_normal_stress`,
 //! `bottom_normal_stress` and `gap` (each with its `_err`), and the cell's `wall_area`,
 //! `size_xz`, `grain_mass`, `wall_particles` (per wall) and `profile_bin_width`; for a
@@ -14,6 +15,7 @@ use rheocal::measure::mixture::{add_histogram, histogram_mean};
 use rheocal::measure::profile::ProfileRow;
 use rheocal::measure::wall_profiles::{wall_figures, ProfileRecorder};
 use rheocal::measure::Rheology;
+use rheocal::plot::{profile_plot, Panel};
 use rheocal::scene::wall_shear::{
     DEFAULT_BINS_PER_DIAMETER, DEFAULT_PROFILE_WIDTH, DEFAULT_SNAPSHOTS_PER_SAMPLE,
 };
@@ -57,6 +59,36 @@ fn profile_csv(rows: &[ProfileRow], provenance: &str) -> Result<String, CliError
     ))
 }
 
+/// `DIR/profile.svg` and `.png`: vx, φ, μ and I of the steady profile against y/d.
+fn profile_figure(out: &Path, scene: &Scene, rows: &[ProfileRow], d: f64) -> Result<(), CliError> {
+    let col = |f: fn(&ProfileRow) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
+    let y: Vec<f64> = rows.iter().map(|r| r.y / d).collect();
+    let (vx, phi) = (col(|r| r.vx), col(|r| r.phi));
+    let (mu, i) = (col(|r| r.mu), col(|r| r.inertial_number));
+    let panels = [
+        Panel {
+            label: "vx (m/s)",
+            x: &vx,
+        },
+        Panel {
+            label: "solid fraction φ",
+            x: &phi,
+        },
+        Panel {
+            label: "μ = −σxy/σyy",
+            x: &mu,
+        },
+        Panel {
+            label: "inertial number I",
+            x: &i,
+        },
+    ];
+    let path = out.join("profile.svg");
+    let title = format!("{} steady profile (scene {})", scene.file, scene.hash);
+    profile_plot(&path, &title, "height y/d", &y, &panels)
+        .map_err(|e| CliError::failed(format!("{}: {e}", path.display())))
+}
+
 /// Write the profiles and add the wall figures to the summary map `m`.
 pub fn write_outputs(
     out: &Path,
@@ -82,6 +114,7 @@ pub fn write_outputs(
         &out.join("profile.csv"),
         &profile_csv(&rows, &format!("{provenance} strain [{steady}, end)"))?,
     )?;
+    profile_figure(out, scene, &rows, d)?;
     let dir = out.join("profiles");
     std::fs::create_dir_all(&dir)
         .map_err(|e| CliError::failed(format!("cannot create {}: {e}", dir.display())))?;

@@ -1,7 +1,26 @@
-//! SVG plots a person would rather look at than read: measured rheology with error bars
-//! and fitted curves (ill-posed ranges of μ(I) shaded), fit residuals, and the time series
-//! of a run with its steady window marked. Built on plotters' SVG backend only.
+//! Plots a person would rather look at than read: measured rheology with error bars and
+//! fitted curves (ill-posed ranges of μ(I) shaded), fit residuals, the time series of a run
+//! with its steady window marked, and the coarse-grained profiles of a walled cell. Every
+//! chart is written twice from one body: `NAME.svg` and `NAME.png` beside it (plotters' SVG
+//! and bitmap backends; the PNG text uses an embedded font, no system libraries).
 
 mod charts;
+mod figure;
+mod font;
+mod profile;
 
-pub use charts::{curve_plot, residual_plot, timeseries_plot, Band, Curve, PlotError, Points};
+pub use charts::{curve_plot, residual_plot, timeseries_plot, Band, Curve, Points};
+pub use figure::{write_svg_and_png, Figure};
+pub use profile::{profile_plot, Panel};
+
+/// A plot could not be written.
+#[derive(Debug)]
+pub struct PlotError(pub String);
+
+impl std::fmt::Display for PlotError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "plot: {}", self.0)
+    }
+}
+
+impl std::error::Error for PlotError {}
