@@ -1,8 +1,10 @@
 //! `rheocal run SCENE.toml --out DIR`: prepare, shear, measure; writes `DIR/summary.json`
 //! (the steady rheology with error bars, timings and provenance), `DIR/timeseries.csv`,
 //! `DIR/timeseries.svg` and `DIR/pressure.svg` (the series with the averaged window shaded)
-//! and `DIR/scene.resolved.json` (the parameters actually run, defaults included). A
-//! wall-shear scene also writes its coarse-grained profiles and wall figures (`run_walls`).
+//! and `DIR/scene.resolved.json` (the parameters actually run, defaults included); every
+//! `run.checkpoint_strain` of shear it replaces `DIR/checkpoint.bin` (see `sim::checkpoint`),
+//! from which `--resume` goes on bit for bit. A wall-shear scene also writes its
+//! coarse-grained profiles and wall figures (`run_walls`); it has no checkpoints yet.
 
 use super::CliError;
 use rheocal::measure::mixture::small_neighbour_histogram;
@@ -11,7 +13,9 @@ use rheocal::measure::suspension::suspension_numbers;
 use rheocal::measure::{analyse, pressure_warning, timeseries, Estimate, Grains, Rheology};
 use rheocal::plot::timeseries_plot;
 use rheocal::scene::{self, Scene};
-use rheocal::sim::{Sample, Target};
+use rheocal::sim::checkpoint::{Checkpoint, RunClock};
+use rheocal::sim::simulation::ShearObserver;
+use rheocal::sim::{CellKind, Sample, Target};
 use rheocal::sim::{SimError, Simulation};
 use serde_json::{json, Map, Value};
 use std::io::{IsTerminal, Write};
@@ -32,7 +36,13 @@ pub struct Args {
     /// No progress line on stderr.
     #[arg(long)]
     pub quiet: bool,
+    /// Continue from OUT/checkpoint.bin (written by an earlier run of the same scene).
+    #[arg(long)]
+    pub resume: bool,
 }
+
+/// The checkpoint file in a run's output folder.
+pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 
 /// Seconds between progress lines on a terminal (redrawn in place) and in a log file.
 const PROGRESS_TERMINAL_S: f64 = 1.0;
@@ -237,19 +247,74 @@ pub fn provenance(scene: &Scene) -> String {
     )
 }
 
-/// Run `scene`, write its outputs into `out`, return the summary object.
-pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliError> {
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::failed(format!("cannot create {}: {e}", out.display())))?;
+/// The shear phase's observer: collects the samples, shows progress, writes checkpoints.
+struct Recorder {
+    samples: Vec<Sample>,
+    progress: Progress,
+    checkpoint: PathBuf,
+    scene_hash: String,
+    /// The clock before this process's shear phase (prep, and shear before a resume).
+    clock: RunClock,
+    shear_start: Instant,
+}
+
+impl Recorder {
+    fn clock_now(&self) -> RunClock {
+        RunClock {
+            shear_wall_s: self.clock.shear_wall_s + self.shear_start.elapsed().as_secs_f64(),
+            ..self.clock
+        }
+    }
+}
+
+impl ShearObserver for Recorder {
+    fn sample(&mut self, s: &Sample) {
+        self.progress.tick(s.strain);
+        self.samples.push(s.clone());
+    }
+    fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
+        Checkpoint {
+            scene_hash: self.scene_hash.clone(),
+            state: sim.state(),
+            samples: self.samples.clone(),
+            clock: self.clock_now(),
+        }
+        .save(&self.checkpoint)
+    }
+}
+
+/// A prepared simulation (fresh) or one restored from `OUT/checkpoint.bin` (`resume`), with
+/// the samples and the clock so far.
+fn start(
+    scene: &Scene,
+    out: &Path,
+    resume: bool,
+) -> Result<(Simulation, Vec<Sample>, RunClock), CliError> {
     let p = scene.params();
-    let resolved = json!({
-        "scene_hash": scene.hash,
-        "scene_file": scene.file,
-        "version": env!("CARGO_PKG_VERSION"),
-        "checkpoint_strain": scene.resolved.checkpoint_strain,
-        "params": p,
-    });
-    write_atomic(&out.join("scene.resolved.json"), &format!("{resolved:#}\n"))?;
+    if resume {
+        if matches!(p.cell.kind, CellKind::WallShear(_)) {
+            return Err(CliError::bad(format!(
+                "--resume: {}: wall-shear cells write no checkpoints yet; run without --resume",
+                scene.file
+            )));
+        }
+        let c = Checkpoint::load(&out.join(CHECKPOINT_FILE), &scene.hash)
+            .map_err(|m| CliError::bad(format!("--resume: {m}")))?;
+        let mut sim = Simulation::with_world(p, c.state.world().clone()).map_err(sim_error)?;
+        let Checkpoint {
+            state,
+            samples,
+            clock,
+            ..
+        } = c;
+        sim.restore(state).map_err(|m| {
+            CliError::bad(format!(
+                "--resume: checkpoint {} refused: {m}",
+                out.join(CHECKPOINT_FILE).display()
+            ))
+        })?;
+        return Ok((sim, samples, clock));
+    }
     let mut sim = Simulation::new(p).map_err(sim_error)?;
     let (prep_steps, prep_wall_s) = match &p.run.load_packing {
         Some(path) => {
@@ -265,46 +330,96 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
     if let Some(path) = &p.run.save_packing {
         sim.save_packing(path).map_err(sim_error)?;
     }
-    let mut samples = Vec::new();
-    let mut progress = Progress {
-        start: Instant::now(),
-        last: 0.0,
-        total: p.run.strain,
-        terminal: std::io::stderr().is_terminal(),
-        quiet,
+    let clock = RunClock {
+        prep_steps,
+        prep_wall_s,
+        shear_wall_s: 0.0,
     };
-    let mut recorder = None;
+    Ok((sim, Vec::new(), clock))
+}
+
+/// Run `scene` (or, with `resume`, go on from its checkpoint in `out`), write its outputs
+/// into `out`, return the summary object.
+pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result<Value, CliError> {
+    std::fs::create_dir_all(out)
+        .map_err(|e| CliError::failed(format!("cannot create {}: {e}", out.display())))?;
+    let p = scene.params();
+    let (mut sim, samples, clock) = start(scene, out, resume)?;
+    if resume && !quiet {
+        eprintln!(
+            "resuming {} at shear strain {:.4} of {} from {}",
+            scene.file,
+            samples.last().map_or(0.0, |s| s.strain),
+            p.run.strain,
+            out.join(CHECKPOINT_FILE).display()
+        );
+    }
+    let resolved = json!({
+        "scene_hash": scene.hash,
+        "scene_file": scene.file,
+        "version": env!("CARGO_PKG_VERSION"),
+        "checkpoint_strain": scene.resolved.checkpoint_strain,
+        "params": p,
+    });
+    write_atomic(&out.join("scene.resolved.json"), &format!("{resolved:#}\n"))?;
+    let mut rec = Recorder {
+        samples,
+        progress: Progress {
+            start: Instant::now(),
+            last: 0.0,
+            total: p.run.strain,
+            terminal: std::io::stderr().is_terminal(),
+            quiet,
+        },
+        checkpoint: out.join(CHECKPOINT_FILE),
+        scene_hash: scene.hash.clone(),
+        clock,
+        shear_start: Instant::now(),
+    };
+    let mut walls = None;
     // A two-species mixture: the small-neighbour distribution around the large species.
     let pair = super::run_walls::large_and_small(p);
     let mut neighbours: Vec<(f64, Vec<u64>)> = Vec::new();
     let report = match sim.wall_layout() {
         Some(lay) => {
-            let (mut rec, snapshots) = super::run_walls::recorder(scene, &lay, sim.world());
-            let rec_cell = std::cell::RefCell::new(&mut rec);
+            let (mut wall_rec, snapshots) = super::run_walls::recorder(scene, &lay, sim.world());
+            let wall_cell = std::cell::RefCell::new(&mut wall_rec);
             let r = sim.run_wall_shear(
                 p.run.strain,
                 p.run.sample_strain,
                 snapshots,
-                &mut |w, l| rec_cell.borrow_mut().snapshot(w, l, &lay),
+                &mut |w, l| wall_cell.borrow_mut().snapshot(w, l, &lay),
                 &mut |s, w| {
-                    progress.tick(s.strain);
-                    samples.push(s.clone());
-                    rec_cell.borrow_mut().close_sample(s.strain);
+                    rec.sample(s);
+                    wall_cell.borrow_mut().close_sample(s.strain);
                     if let Some([large, small]) = pair {
                         neighbours.push((s.strain, small_neighbour_histogram(w, large, small)));
                     }
                 },
             );
-            recorder = Some((rec, lay));
+            walls = Some((wall_rec, lay));
             r
         }
-        None => sim.run_shear(p.run.strain, p.run.sample_strain, &mut |s| {
-            progress.tick(s.strain);
-            samples.push(s.clone());
-        }),
+        None => sim.continue_shear(
+            p.run.strain,
+            p.run.sample_strain,
+            scene.resolved.checkpoint_strain,
+            &mut rec,
+        ),
     }
-    .map_err(sim_error)?;
-    progress.done();
+    .map_err(|e| match e {
+        SimError::BlowUp { .. } if rec.checkpoint.is_file() => CliError::failed(format!(
+            "{e} (the last good checkpoint {} is kept)",
+            rec.checkpoint.display()
+        )),
+        e => sim_error(e),
+    })?;
+    // Shear steps of the whole run (a resumed periodic run counts those before the cut; the
+    // wall-shear loop keeps no shear-phase count of its own).
+    let steps = sim.shear_steps().max(report.steps);
+    rec.progress.done();
+    let clock = rec.clock_now();
+    let samples = rec.samples;
     let grains = Grains {
         diameter: p.particles.diameter,
         density: p.particles.density,
@@ -323,24 +438,24 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool) -> Result<Value, CliErr
     })?;
     // A walled cell's layer stress is not the imposed one under gravity: the wall figures
     // (`run_walls`) report the load on each wall instead.
-    if let (Target::Pressure(target), None) = (p.control.target, &recorder) {
+    if let (Target::Pressure(target), None) = (p.control.target, &walls) {
         rheology
             .warnings
             .extend(pressure_warning(&rheology, target));
     }
     let figures = RunFigures {
-        steps: report.steps,
-        prep_steps,
+        steps,
+        prep_steps: clock.prep_steps,
         particles: sim.particle_count(),
-        wall_s: report.wall_s,
-        prep_wall_s,
+        wall_s: clock.shear_wall_s,
+        prep_wall_s: clock.prep_wall_s,
         timestep: sim.timestep(),
         collision_time: sim.collision_time(),
     };
     plots(out, scene, &samples, grains, &rheology)?;
     let mut s = summary(scene, &rheology, &figures);
-    if let (Some((rec, lay)), Value::Object(m)) = (&recorder, &mut s) {
-        super::run_walls::write_outputs(out, scene, &samples, rec, lay, &rheology, m)?;
+    if let (Some((wall_rec, lay)), Value::Object(m)) = (&walls, &mut s) {
+        super::run_walls::write_outputs(out, scene, &samples, wall_rec, lay, &rheology, m)?;
         super::run_walls::write_neighbours(out, scene, &neighbours, rheology.steady_strain, m)?;
     }
     write_atomic(&out.join("summary.json"), &format!("{s:#}\n"))?;
@@ -363,7 +478,7 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         scene.resolved.params.run.threads = t;
     }
     print_warnings(&scene);
-    let s = run_scene(&scene, &args.out, args.quiet)?;
+    let s = run_scene(&scene, &args.out, args.quiet, args.resume)?;
     let f = |k: &str| s.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
     println!(
         "mu = {:.4} ± {:.4}, I = {:.4e} ± {:.1e}, phi = {:.4} ± {:.4}, P = {:.4e} Pa; {:.3e} particle-steps/s; wrote {}",

@@ -5,7 +5,7 @@
 //! batch job) only runs what is missing. `--shard K/N` runs points K−1, K−1+N, … (K from 1),
 //! which balances cheap and costly points across a Slurm job array.
 
-use super::run::{print_warnings, run_scene};
+use super::run::{print_warnings, run_scene, CHECKPOINT_FILE};
 use super::CliError;
 use rheocal::scene::sweep::{load_sweep, value_text, Sweep, SweepPoint};
 use serde_json::Value;
@@ -268,7 +268,10 @@ pub fn main(args: &Args) -> Result<(), CliError> {
             );
         }
         print_warnings(&scene);
-        match run_scene(&scene, &args.out.join("runs").join(&scene.hash), args.quiet) {
+        let dir = args.out.join("runs").join(&scene.hash);
+        // A run cut short by an earlier, interrupted sweep goes on from its checkpoint.
+        let resume = dir.join(CHECKPOINT_FILE).is_file();
+        match run_scene(&scene, &dir, args.quiet, resume) {
             Ok(summary) => {
                 append(&csv_path, &csv_line(&row(point, &summary, &columns))?)?;
                 ran += 1;

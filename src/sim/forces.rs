@@ -17,7 +17,7 @@ use rayon::prelude::*;
 pub const ROW_CHUNK: usize = 256;
 
 /// Contact sums over one chunk of pairs (and, once reduced, over the whole list).
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactSums {
     /// Σ f ⊗ l over touching pairs (f on i, l = r_i − r_j), N·m: compression positive.
     pub fl: [[f64; 3]; 3],

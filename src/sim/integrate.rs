@@ -31,7 +31,7 @@ pub const PARTICLE_CHUNK: usize = 256;
 pub const BLOWUP_STEP_FRACTION: f64 = 0.5;
 
 /// Kinetic sums over a chunk of particles at the full step t.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct KineticSums {
     /// Σ m v' ⊗ v' (compression positive kinetic stress × V), J.
     pub mvv: [[f64; 3]; 3],

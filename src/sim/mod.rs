@@ -10,7 +10,9 @@
 //! preparation and shear run).
 
 pub mod barostat;
+pub mod blowup;
 pub mod cell;
+pub mod checkpoint;
 pub mod contact;
 pub mod forces;
 pub mod integrate;

@@ -16,9 +16,10 @@ use super::loads::ParticleLoads;
 use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
 /// One pair of the list: its members, tangential history, and this step's force output.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct PairSlot {
     pub i: u32,
     pub j: u32,
@@ -33,7 +34,7 @@ pub struct PairSlot {
 }
 
 /// Rolling history and output of one pair (kept only when rolling resistance is on).
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct RollSlot {
     /// Rolling torque on i (its own history), N·m; j gets −torque.
     pub torque: V3,
@@ -302,7 +303,8 @@ impl PairList {
         self.carried.clear();
     }
 
-    fn transpose(&mut self, n: usize) {
+    /// Fill the transposed index from the slots (after a build or a checkpoint load).
+    pub(super) fn transpose(&mut self, n: usize) {
         self.col_start.clear();
         self.col_start.resize(n + 1, 0);
         for s in &self.slots {

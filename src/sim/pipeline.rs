@@ -49,7 +49,7 @@ pub struct StageTimes {
 pub struct Pipeline {
     pub list: PairList,
     /// Peculiar displacement of each particle since the last build, m.
-    disp: Vec<V3>,
+    pub(super) disp: Vec<V3>,
     contact_partial: Vec<ContactSums>,
     kinetic_partial: Vec<KineticSums>,
     /// Contact sums of the last force evaluation (time t after a step).
@@ -57,15 +57,15 @@ pub struct Pipeline {
     /// Kinetic sums at the time of the previous force evaluation (from the last integrate).
     pub kinetic: KineticSums,
     /// Accumulated |γ̇| Δt and |ε̇| Δt since the last build (affine relative motion).
-    strain_since: f64,
-    dilation_since: f64,
-    forces_valid: bool,
+    pub(super) strain_since: f64,
+    pub(super) dilation_since: f64,
+    pub(super) forces_valid: bool,
     /// Solid volume of the spheres (constant between invalidations), m³.
-    solid_volume: f64,
+    pub(super) solid_volume: f64,
     /// Sort the particles by cell at the next force evaluation after an invalidation.
-    resort_requested: bool,
+    pub(super) resort_requested: bool,
     /// Moving average of the controlled stiffness, Pa (see `barostat`).
-    smoothed_stiffness: f64,
+    pub(super) smoothed_stiffness: f64,
     /// Wall forces and motion since the last reset (walled cells only).
     pub wall_sums: WallSums,
     pub times: StageTimes,

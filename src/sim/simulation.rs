@@ -2,6 +2,7 @@
 //! shear it, and receive `Sample`s. Preparation lives in `prepare`, the step in `pipeline`.
 
 use super::barostat::Barostat;
+use super::blowup::EnergyGuard;
 use super::contact::ContactModel;
 use super::lubrication_stage::{stage_for, timestep_limit};
 use super::packing::Packing;
@@ -25,7 +26,7 @@ pub const SHEAR_DILATION_CAP: f64 = 0.1;
 
 /// An instantaneous measurement of the whole cell. Stresses are compression-positive:
 /// σyy = P > 0 under load, and in shear with v_x = γ̇ y, σxy < 0, so μ = −σxy/σyy.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Sample {
     /// Accumulated shear strain of the shear phase.
     pub strain: f64,
@@ -159,11 +160,35 @@ pub struct Simulation {
     pub(super) model: ContactModel,
     pool: rayon::ThreadPool,
     pub(super) dt: f64,
-    t_c: f64,
+    pub(super) t_c: f64,
     pub(super) shear_time: f64,
     pub(super) shear_strain: f64,
     /// The walls of a wall-shear cell (`walls`); `None` for the periodic cell.
     pub(super) walls: Option<WallLayout>,
+    /// Steps taken in the shear phase so far (a resumed run continues the count).
+    pub(super) shear_steps: u64,
+    /// The energy bound checked after every step of the shear phase (see `blowup`).
+    guard: Option<EnergyGuard>,
+}
+
+/// What a shear phase reports besides its end: each sample, and a checkpoint now and then.
+pub trait ShearObserver {
+    /// A sample of the cell (every `sample_strain`).
+    fn sample(&mut self, s: &Sample);
+    /// The simulation at a checkpoint (every `checkpoint_strain`, right after a sample).
+    fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError>;
+}
+
+/// A plain sample callback as an observer without checkpoints.
+struct SampleFn<'a>(&'a mut dyn FnMut(&Sample));
+
+impl ShearObserver for SampleFn<'_> {
+    fn sample(&mut self, s: &Sample) {
+        (self.0)(s)
+    }
+    fn checkpoint(&mut self, _sim: &Simulation) -> Result<(), SimError> {
+        Ok(())
+    }
 }
 
 impl Simulation {
@@ -199,6 +224,8 @@ impl Simulation {
             shear_time: 0.0,
             shear_strain: 0.0,
             walls: None,
+            shear_steps: 0,
+            guard: None,
         };
         sim.reset_lubrication()?;
         sim.derive_timestep()?;
@@ -305,10 +332,14 @@ impl Simulation {
 
     /// Advance `steps` steps under `control` inside the thread pool.
     pub(super) fn advance(&mut self, steps: u64, control: Control) -> Result<(), SimError> {
+        let guard = self.guard;
         in_pool!(self, |pipe, world, law, dt| {
             // The last step sums the full measurement: a sample may follow.
             for k in 0..steps {
                 pipe.step(&law, world, dt, &control, k + 1 == steps)?;
+                if let Some(g) = &guard {
+                    g.check(&pipe.kinetic, world)?;
+                }
             }
             Ok(())
         })
@@ -410,13 +441,58 @@ impl Simulation {
         Ok(sample)
     }
 
-    /// Shear for `strain`, calling `on_sample` every `sample_strain`.
+    /// Steps taken in the shear phase so far.
+    pub fn shear_steps(&self) -> u64 {
+        self.shear_steps
+    }
+
+    /// Shear for `strain` more, calling `on_sample` every `sample_strain`.
     pub fn run_shear(
         &mut self,
         strain: f64,
         sample_strain: f64,
         on_sample: &mut dyn FnMut(&Sample),
     ) -> Result<ShearReport, SimError> {
+        let step_strain = self.params.control.shear_rate * self.dt;
+        let steps = (strain / step_strain).round();
+        self.shear(
+            steps + self.shear_steps as f64,
+            sample_strain,
+            f64::INFINITY,
+            &mut SampleFn(on_sample),
+        )
+    }
+
+    /// Shear until the shear phase has lasted `strain` in all (counted from its start, so a
+    /// simulation restored from a checkpoint goes on where it stopped), with a sample every
+    /// `sample_strain` and a checkpoint every `checkpoint_strain` (rounded to whole samples;
+    /// none at the very end). Samples and checkpoints fall on the same steps whether or not
+    /// the run was interrupted, so a resumed run is bit-identical to an uninterrupted one.
+    pub fn continue_shear(
+        &mut self,
+        strain: f64,
+        sample_strain: f64,
+        checkpoint_strain: f64,
+        observer: &mut dyn ShearObserver,
+    ) -> Result<ShearReport, SimError> {
+        let step_strain = self.params.control.shear_rate * self.dt;
+        self.shear(
+            (strain / step_strain).round(),
+            sample_strain,
+            checkpoint_strain,
+            observer,
+        )
+    }
+
+    /// The shear loop up to `total` shear-phase steps (a float: NaN/inf are refused below).
+    fn shear(
+        &mut self,
+        total: f64,
+        sample_strain: f64,
+        checkpoint_strain: f64,
+        observer: &mut dyn ShearObserver,
+    ) -> Result<ShearReport, SimError> {
+        let strain = total * self.params.control.shear_rate * self.dt;
         let rate = self.params.control.shear_rate;
         if !(rate > 0.0 && rate.is_finite()) {
             return Err(SimError::BadParams(format!(
@@ -449,22 +525,48 @@ impl Simulation {
         };
         let start = Instant::now();
         let step_strain = rate * self.dt;
-        let total = (strain / step_strain).round() as u64;
+        let total = total as u64;
         let every = ((sample_strain / step_strain).round() as u64).max(1);
-        let mut done = 0;
-        while done < total {
-            let k = every.min(total - done);
+        let samples_per_checkpoint = (checkpoint_strain / (every as f64 * step_strain)).round();
+        let checkpoint_every = every.saturating_mul((samples_per_checkpoint as u64).max(1));
+        let first = self.shear_steps;
+        self.guard = Some(EnergyGuard::for_shear(
+            &self.world,
+            &self.pipe,
+            &self.params,
+        ));
+        let result = self.shear_loop(total, every, checkpoint_every, control, observer);
+        self.guard = None;
+        result?;
+        Ok(ShearReport {
+            steps: self.shear_steps.saturating_sub(first),
+            wall_s: start.elapsed().as_secs_f64(),
+        })
+    }
+
+    fn shear_loop(
+        &mut self,
+        total: u64,
+        every: u64,
+        checkpoint_every: u64,
+        control: Control,
+        observer: &mut dyn ShearObserver,
+    ) -> Result<(), SimError> {
+        let step_strain = self.world.shear_rate * self.dt;
+        while self.shear_steps < total {
+            // Chunks end on multiples of `every` counted from the start of the shear phase.
+            let k = (every - self.shear_steps % every).min(total - self.shear_steps);
             self.advance(k, control)?;
-            done += k;
+            self.shear_steps += k;
             self.shear_time += k as f64 * self.dt;
             self.shear_strain += k as f64 * step_strain;
             let s = self.sample_now()?;
-            on_sample(&s);
+            observer.sample(&s);
+            if self.shear_steps % checkpoint_every == 0 && self.shear_steps < total {
+                observer.checkpoint(self)?;
+            }
         }
-        Ok(ShearReport {
-            steps: total,
-            wall_s: start.elapsed().as_secs_f64(),
-        })
+        Ok(())
     }
 }
 
