@@ -7,7 +7,7 @@
 //! every slot — touching or not — holding the tangential spring, the rolling torque, the
 //! last force and lever (a cohesive bond is a nonzero slot, so bonds survive too), its pairs
 //! written by global particle id and mapped back on load, the number of list builds (the
-//! re-sort cadence), and the pipeline's bookkeeping: the displacement since the last build
+//! re-sort cadence), the kernel's per-particle force and torque totals, and the pipeline's bookkeeping: the displacement since the last build
 //! and the strain since (when the next rebuild happens), the contact and kinetic sums of the
 //! last step and the barostat's smoothed stiffness (the stress controller's state). Nothing
 //! is rebuilt or recomputed on load: a rebuild would reset the skin bookkeeping and move the
@@ -55,6 +55,10 @@ pub struct SimState {
     slots: Vec<PairSlot>,
     roll: Vec<RollSlot>,
     builds: u64,
+    /// The kernel's per-particle force and torque totals (local order), which the next
+    /// integration reads.
+    load_force: Vec<V3>,
+    load_torque: Vec<V3>,
     disp: Vec<V3>,
     contact: ContactSums,
     kinetic: KineticSums,
@@ -124,6 +128,8 @@ impl Simulation {
             slots,
             roll: pipe.list.roll.clone(),
             builds: pipe.list.builds,
+            load_force: pipe.list.loads.force.clone(),
+            load_torque: pipe.list.loads.torque.clone(),
             disp: pipe.disp.clone(),
             contact: pipe.contact,
             kinetic: pipe.kinetic,
@@ -150,6 +156,8 @@ impl Simulation {
             w.species.len(),
             s.vel_pred.len(),
             s.disp.len(),
+            s.load_force.len(),
+            s.load_torque.len(),
         ];
         if arrays.iter().any(|&len| len != n) {
             return Err(format!(
@@ -205,6 +213,8 @@ impl Simulation {
         list.slots = slots;
         list.roll = s.roll;
         list.builds = s.builds;
+        list.loads.force = s.load_force;
+        list.loads.torque = s.load_torque;
         list.transpose(n);
         let pipe = &mut self.pipe;
         pipe.disp = s.disp;
