@@ -4,7 +4,8 @@
 //! and `DIR/scene.resolved.json` (the parameters actually run, defaults included); every
 //! `run.checkpoint_strain` of shear it replaces `DIR/checkpoint.bin` (see `sim::checkpoint`),
 //! from which `--resume` goes on bit for bit. A wall-shear scene also writes its
-//! coarse-grained profiles and wall figures (`run_walls`); it has no checkpoints yet.
+//! coarse-grained profiles and wall figures (`run_walls`). Wall-shear and lubricated scenes
+//! write no checkpoints yet (`sim::checkpoint::unsupported`).
 
 use super::CliError;
 use rheocal::measure::mixture::small_neighbour_histogram;
@@ -13,9 +14,9 @@ use rheocal::measure::suspension::suspension_numbers;
 use rheocal::measure::{analyse, pressure_warning, timeseries, Estimate, Grains, Rheology};
 use rheocal::plot::timeseries_plot;
 use rheocal::scene::{self, Scene};
-use rheocal::sim::checkpoint::{Checkpoint, RunClock};
+use rheocal::sim::checkpoint::{self, Checkpoint, RunClock};
 use rheocal::sim::simulation::ShearObserver;
-use rheocal::sim::{CellKind, Sample, Target};
+use rheocal::sim::{Sample, Target};
 use rheocal::sim::{SimError, Simulation};
 use serde_json::{json, Map, Value};
 use std::io::{IsTerminal, Write};
@@ -292,9 +293,9 @@ fn start(
 ) -> Result<(Simulation, Vec<Sample>, RunClock), CliError> {
     let p = scene.params();
     if resume {
-        if matches!(p.cell.kind, CellKind::WallShear(_)) {
+        if let Some(what) = checkpoint::unsupported(p) {
             return Err(CliError::bad(format!(
-                "--resume: {}: wall-shear cells write no checkpoints yet; run without --resume",
+                "--resume: {}: {what} write no checkpoints yet; run without --resume",
                 scene.file
             )));
         }
@@ -403,7 +404,10 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result
         None => sim.continue_shear(
             p.run.strain,
             p.run.sample_strain,
-            scene.resolved.checkpoint_strain,
+            match checkpoint::unsupported(p) {
+                Some(_) => f64::INFINITY,
+                None => scene.resolved.checkpoint_strain,
+            },
             &mut rec,
         ),
     }

@@ -25,6 +25,7 @@
 use super::forces::ContactSums;
 use super::integrate::KineticSums;
 use super::neighbour::{PairSlot, RollSlot};
+use super::params::{CellKind, SimParams};
 use super::simulation::{Sample, SimError, Simulation};
 use super::vec3::V3;
 use super::world::World;
@@ -87,6 +88,19 @@ pub struct Checkpoint {
     /// The samples of the shear phase so far (the time series).
     pub samples: Vec<Sample>,
     pub clock: RunClock,
+}
+
+/// Why runs of `p` write no checkpoints yet, if they do not: the wall-shear cell and the
+/// lubrication stage keep state of their own (the wall sums; the lubrication pair list with
+/// its Maxwell forces) that `SimState` does not hold, so a resume would not be exact.
+pub fn unsupported(p: &SimParams) -> Option<&'static str> {
+    if matches!(p.cell.kind, CellKind::WallShear(_)) {
+        return Some("wall-shear cells");
+    }
+    if p.suspension.is_some() {
+        return Some("lubricated suspensions");
+    }
+    None
 }
 
 fn codec() -> impl Options {
