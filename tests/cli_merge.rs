@@ -1,12 +1,24 @@
 //! `rheocal merge`: shards joined into one table, each scene once, mismatched shards refused.
 
-use std::process::Command;
+use std::path::Path;
+use std::process::{Command, Output};
 
 fn dir(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("rheocal-merge-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
+}
+
+/// `rheocal merge SHARD... --out OUT`.
+fn merge(shards: &[&Path], out: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rheocal"))
+        .arg("merge")
+        .args(shards)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
 }
 
 #[test]
@@ -22,14 +34,7 @@ fn joins_shards_keeping_each_scene_once() {
         "scene_hash,I,mu\nh2,0.1,0.43\nh3,0.3,0.52\n",
     )
     .unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .arg("merge")
-        .arg(&a)
-        .arg(&b)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = merge(&[&a, &b], &out);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let merged = std::fs::read_to_string(out.join("rheology.csv")).unwrap();
     assert_eq!(
@@ -38,13 +43,7 @@ fn joins_shards_keeping_each_scene_once() {
     );
     assert!(String::from_utf8_lossy(&o.stdout).contains("3 scene(s), 1 duplicate"));
     // Merging again into the same folder changes nothing.
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .arg("merge")
-        .arg(&b)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = merge(&[&b], &out);
     assert!(o.status.success());
     assert_eq!(
         std::fs::read_to_string(out.join("rheology.csv")).unwrap(),
@@ -61,14 +60,7 @@ fn refuses_shards_of_different_sweeps() {
         "scene_hash,I,mu,friction\nh9,0.01,0.30,0.3\n",
     )
     .unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .arg("merge")
-        .arg(&a)
-        .arg(&b)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = merge(&[&a, &b], &out);
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
