@@ -6,3 +6,4 @@ pub mod measure;
 pub mod plot;
 pub mod scene;
 pub mod sim;
+pub mod snapshot;

@@ -4,6 +4,7 @@
 //! ranked by AIC and of `phi-hyperbolic` to Φ(I), the fitted laws exported as standalone
 //! Rust, C and Fortran modules, and SVG + PNG plots — all into `./rheocal-out/` (or `--out`).
 
+use super::progress::Progress;
 use super::sweep;
 use super::CliError;
 use rheocal::plot::{curve_plot, residual_plot, timeseries_plot, Band, Curve, Points};
@@ -35,7 +36,7 @@ pub struct Args {
     /// Worker threads per run (0 = all cores).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// No progress lines on stderr.
+    /// No progress bars or progress lines on stderr (warnings and errors still).
     #[arg(long)]
     pub quiet: bool,
 }
@@ -176,18 +177,25 @@ pub fn main(args: &Args) -> Result<(), CliError> {
     };
     let sweep_path = out.join("demo_sweep.toml");
     write(&sweep_path, &sweep_text)?;
-    if !args.quiet {
-        eprintln!("rheocal demo: {} → {}", sweep_path.display(), out.display());
-    }
+    let progress = Progress::new(args.quiet);
+    progress.line(&format!(
+        "rheocal demo: {} → {}",
+        sweep_path.display(),
+        out.display()
+    ));
 
     // 1. The sweep (re-running the demo skips points already in rheology.csv).
-    sweep::main(&sweep::Args {
-        sweep: sweep_path.clone(),
-        out: out.clone(),
-        shard: None,
-        threads: args.threads,
-        quiet: args.quiet,
-    })?;
+    sweep::run_sweep(
+        &sweep::Args {
+            sweep: sweep_path.clone(),
+            out: out.clone(),
+            shard: None,
+            threads: args.threads,
+            quiet: args.quiet,
+        },
+        &progress,
+    )?;
+    progress.line("rheocal demo: fits, exported modules and plots");
     let csv_path = out.join("rheology.csv");
     let csv_bytes = std::fs::read(&csv_path)?;
     let records = Records::read(&csv_path).map_err(|e| CliError::failed(e.to_string()))?;

@@ -9,7 +9,9 @@ pub mod export;
 pub mod fit;
 pub mod merge;
 pub mod plan;
+pub mod progress;
 pub mod run;
+pub mod run_snapshots;
 pub mod run_walls;
 pub mod sweep;
 

@@ -5,8 +5,12 @@
 //! `run.checkpoint_strain` of shear it replaces `DIR/checkpoint.bin` (see `sim::checkpoint`),
 //! from which `--resume` goes on bit for bit. A wall-shear scene also writes its
 //! coarse-grained profiles and wall figures (`run_walls`). Wall-shear and lubricated scenes
-//! write no checkpoints yet (`sim::checkpoint::unsupported`).
+//! write no checkpoints yet (`sim::checkpoint::unsupported`). A scene with
+//! `output.snapshot_strain` also writes particle snapshots for ParaView (`run_snapshots`).
+//! Progress goes to stderr (`progress`): bars on a terminal, plain lines otherwise.
 
+use super::progress::{Progress, StrainBar};
+use super::run_snapshots;
 use super::CliError;
 use rheocal::measure::mixture::small_neighbour_histogram;
 use rheocal::measure::observables::{derive, primitives};
@@ -18,8 +22,9 @@ use rheocal::sim::checkpoint::{self, Checkpoint, RunClock};
 use rheocal::sim::simulation::ShearObserver;
 use rheocal::sim::{Sample, Target};
 use rheocal::sim::{SimError, Simulation};
+use rheocal::snapshot::SnapshotSeries;
 use serde_json::{json, Map, Value};
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -34,7 +39,7 @@ pub struct Args {
     /// Worker threads, overriding run.threads (0 = all cores).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// No progress line on stderr.
+    /// No progress bar or progress lines on stderr (warnings and errors still).
     #[arg(long)]
     pub quiet: bool,
     /// Continue from OUT/checkpoint.bin (written by an earlier run of the same scene).
@@ -44,10 +49,6 @@ pub struct Args {
 
 /// The checkpoint file in a run's output folder.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
-
-/// Seconds between progress lines on a terminal (redrawn in place) and in a log file.
-const PROGRESS_TERMINAL_S: f64 = 1.0;
-const PROGRESS_LOG_S: f64 = 30.0;
 
 /// The git commit of the build, when the build set `RHEOCAL_GIT_COMMIT`.
 pub const GIT_COMMIT: Option<&str> = option_env!("RHEOCAL_GIT_COMMIT");
@@ -69,52 +70,6 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
     f.sync_all()?;
     std::fs::rename(&tmp, path)
         .map_err(|e| CliError::failed(format!("cannot write {}: {e}", path.display())))
-}
-
-/// Throttled progress on stderr: redrawn in place on a terminal, a line now and then in a log.
-struct Progress {
-    start: Instant,
-    last: f64,
-    total: f64,
-    terminal: bool,
-    quiet: bool,
-}
-
-impl Progress {
-    fn tick(&mut self, strain: f64) {
-        let t = self.start.elapsed().as_secs_f64();
-        let every = if self.terminal {
-            PROGRESS_TERMINAL_S
-        } else {
-            PROGRESS_LOG_S
-        };
-        if self.quiet || t - self.last < every {
-            return;
-        }
-        self.last = t;
-        let frac = (strain / self.total).clamp(0.0, 1.0);
-        // ETA from total elapsed over progress made (steadier than the last interval).
-        let eta = if frac > 0.0 {
-            t * (1.0 - frac) / frac
-        } else {
-            f64::NAN
-        };
-        let line = format!(
-            "shear strain {strain:.2}/{} ({:.0} %), {t:.0} s elapsed, ETA {eta:.0} s",
-            self.total,
-            100.0 * frac
-        );
-        if self.terminal {
-            eprint!("\r{line}   ");
-        } else {
-            eprintln!("{line}");
-        }
-    }
-    fn done(&self) {
-        if self.terminal && !self.quiet && self.last > 0.0 {
-            eprintln!();
-        }
-    }
 }
 
 pub fn put(map: &mut Map<String, Value>, name: &str, e: Estimate) {
@@ -248,10 +203,12 @@ pub fn provenance(scene: &Scene) -> String {
     )
 }
 
-/// The shear phase's observer: collects the samples, shows progress, writes checkpoints.
+/// The shear phase's observer: collects the samples, shows progress, writes checkpoints and
+/// snapshots.
 struct Recorder {
     samples: Vec<Sample>,
-    progress: Progress,
+    progress: StrainBar,
+    snapshots: Option<SnapshotSeries>,
     checkpoint: PathBuf,
     scene_hash: String,
     /// The clock before this process's shear phase (prep, and shear before a resume).
@@ -273,6 +230,15 @@ impl ShearObserver for Recorder {
         self.progress.tick(s.strain);
         self.samples.push(s.clone());
     }
+    fn after_sample(&mut self, sim: &Simulation) -> Result<(), SimError> {
+        let (Some(series), Some(s)) = (&mut self.snapshots, self.samples.last()) else {
+            return Ok(());
+        };
+        series
+            .record(sim.world(), sim.pair_list(), s.strain, s.time)
+            .map(drop)
+            .map_err(SimError::Io)
+    }
     fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
         Checkpoint {
             scene_hash: self.scene_hash.clone(),
@@ -290,6 +256,7 @@ fn start(
     scene: &Scene,
     out: &Path,
     resume: bool,
+    progress: &Progress,
 ) -> Result<(Simulation, Vec<Sample>, RunClock), CliError> {
     let p = scene.params();
     if resume {
@@ -317,6 +284,10 @@ fn start(
         return Ok((sim, samples, clock));
     }
     let mut sim = Simulation::new(p).map_err(sim_error)?;
+    let phase = progress.phase(&match &p.run.load_packing {
+        Some(path) => format!("loading the packing {}", path.display()),
+        None => format!("{} particles: packing and settling", sim.particle_count()),
+    });
     let (prep_steps, prep_wall_s) = match &p.run.load_packing {
         Some(path) => {
             let t = Instant::now();
@@ -328,6 +299,7 @@ fn start(
             (r.steps, r.wall_s)
         }
     };
+    drop(phase);
     if let Some(path) = &p.run.save_packing {
         sim.save_packing(path).map_err(sim_error)?;
     }
@@ -341,20 +313,26 @@ fn start(
 
 /// Run `scene` (or, with `resume`, go on from its checkpoint in `out`), write its outputs
 /// into `out`, return the summary object.
-pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result<Value, CliError> {
+pub fn run_scene(
+    scene: &Scene,
+    out: &Path,
+    progress: &Progress,
+    resume: bool,
+) -> Result<Value, CliError> {
     std::fs::create_dir_all(out)
         .map_err(|e| CliError::failed(format!("cannot create {}: {e}", out.display())))?;
     let p = scene.params();
-    let (mut sim, samples, clock) = start(scene, out, resume)?;
-    if resume && !quiet {
-        eprintln!(
-            "resuming {} at shear strain {:.4} of {} from {}",
+    let (mut sim, samples, clock) = start(scene, out, resume, progress)?;
+    let resumed_at = resume.then(|| samples.last().map_or(0.0, |s| s.strain));
+    if let Some(strain) = resumed_at {
+        progress.line(&format!(
+            "resuming {} at shear strain {strain:.4} of {} from {}",
             scene.file,
-            samples.last().map_or(0.0, |s| s.strain),
             p.run.strain,
             out.join(CHECKPOINT_FILE).display()
-        );
+        ));
     }
+    let snapshots = run_snapshots::open(scene, out, &sim, resumed_at)?;
     let resolved = json!({
         "scene_hash": scene.hash,
         "scene_file": scene.file,
@@ -365,13 +343,8 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result
     write_atomic(&out.join("scene.resolved.json"), &format!("{resolved:#}\n"))?;
     let mut rec = Recorder {
         samples,
-        progress: Progress {
-            start: Instant::now(),
-            last: 0.0,
-            total: p.run.strain,
-            terminal: std::io::stderr().is_terminal(),
-            quiet,
-        },
+        progress: progress.strain(resumed_at.unwrap_or(0.0), p.run.strain),
+        snapshots,
         checkpoint: out.join(CHECKPOINT_FILE),
         scene_hash: scene.hash.clone(),
         clock,
@@ -381,6 +354,7 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result
     // A two-species mixture: the small-neighbour distribution around the large species.
     let pair = super::run_walls::large_and_small(p);
     let mut neighbours: Vec<(f64, Vec<u64>)> = Vec::new();
+    let mut snapshot_error = None;
     let report = match sim.wall_layout() {
         Some(lay) => {
             let (mut wall_rec, snapshots) = super::run_walls::recorder(scene, &lay, sim.world());
@@ -390,8 +364,15 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result
                 p.run.sample_strain,
                 snapshots,
                 &mut |w, l| wall_cell.borrow_mut().snapshot(w, l, &lay),
-                &mut |s, w| {
+                &mut |s, w, list| {
                     rec.sample(s);
+                    if let Some(Err(e)) = rec
+                        .snapshots
+                        .as_mut()
+                        .map(|series| series.record(w, list, s.strain, s.time))
+                    {
+                        snapshot_error.get_or_insert(e);
+                    }
                     wall_cell.borrow_mut().close_sample(s.strain);
                     if let Some([large, small]) = pair {
                         neighbours.push((s.strain, small_neighbour_histogram(w, large, small)));
@@ -420,8 +401,11 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result
     })?;
     // Shear steps of the whole run (a resumed periodic run counts those before the cut; the
     // wall-shear loop keeps no shear-phase count of its own).
+    if let Some(e) = snapshot_error {
+        return Err(CliError::failed(e));
+    }
     let steps = sim.shear_steps().max(report.steps);
-    rec.progress.done();
+    rec.progress.finish();
     let clock = rec.clock_now();
     let samples = rec.samples;
     let grains = Grains {
@@ -464,15 +448,15 @@ pub fn run_scene(scene: &Scene, out: &Path, quiet: bool, resume: bool) -> Result
     }
     write_atomic(&out.join("summary.json"), &format!("{s:#}\n"))?;
     for w in &rheology.warnings {
-        eprintln!("warning: {}: {w}", scene.file);
+        progress.warn(&format!("warning: {}: {w}", scene.file));
     }
     Ok(s)
 }
 
 /// Print a scene's validation warnings on stderr.
-pub fn print_warnings(scene: &Scene) {
+pub fn print_warnings(scene: &Scene, progress: &Progress) {
     for w in &scene.resolved.warnings {
-        eprintln!("warning: {}: {w}", scene.file);
+        progress.warn(&format!("warning: {}: {w}", scene.file));
     }
 }
 
@@ -481,8 +465,9 @@ pub fn main(args: &Args) -> Result<(), CliError> {
     if let Some(t) = args.threads {
         scene.resolved.params.run.threads = t;
     }
-    print_warnings(&scene);
-    let s = run_scene(&scene, &args.out, args.quiet, args.resume)?;
+    let progress = Progress::new(args.quiet);
+    print_warnings(&scene, &progress);
+    let s = run_scene(&scene, &args.out, &progress, args.resume)?;
     let f = |k: &str| s.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
     println!(
         "mu = {:.4} ± {:.4}, I = {:.4e} ± {:.1e}, phi = {:.4} ± {:.4}, P = {:.4e} Pa; {:.3e} particle-steps/s; wrote {}",

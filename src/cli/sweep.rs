@@ -3,8 +3,10 @@
 //! each run's own outputs go to `DIR/runs/<scene_hash>/`. Rows are keyed by the scene
 //! hash: a scene whose hash is already in the file is skipped, so a re-run (or a resubmitted
 //! batch job) only runs what is missing. `--shard K/N` runs points K−1, K−1+N, … (K from 1),
-//! which balances cheap and costly points across a Slurm job array.
+//! which balances cheap and costly points across a Slurm job array. On a terminal a bar over
+//! the runs sits above the current run's strain bar (`progress`).
 
+use super::progress::Progress;
 use super::run::{print_warnings, run_scene, CHECKPOINT_FILE};
 use super::CliError;
 use rheocal::scene::sweep::{load_sweep, value_text, Sweep, SweepPoint};
@@ -27,7 +29,7 @@ pub struct Args {
     /// Worker threads per run, overriding run.threads (0 = all cores).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// No progress lines on stderr.
+    /// No progress bars or progress lines on stderr (warnings and errors still).
     #[arg(long)]
     pub quiet: bool,
 }
@@ -209,6 +211,11 @@ fn row(point: &SweepPoint, summary: &Value, columns: &[&str]) -> Vec<String> {
 }
 
 pub fn main(args: &Args) -> Result<(), CliError> {
+    run_sweep(args, &Progress::new(args.quiet))
+}
+
+/// `rheocal sweep` with its progress going to `progress` (the demo passes its own).
+pub fn run_sweep(args: &Args, progress: &Progress) -> Result<(), CliError> {
     let sweep = load_sweep(&args.sweep).map_err(|e| CliError::bad(e.to_string()))?;
     let (k, n) = match &args.shard {
         Some(s) => parse_shard(s)?,
@@ -244,6 +251,11 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         .filter(|p| p.index % n == k - 1)
         .collect();
     let (mut ran, mut skipped, mut failed) = (0, 0, Vec::new());
+    let to_run = mine
+        .iter()
+        .filter(|p| !done.contains(&p.scene.hash))
+        .count();
+    let runs = progress.runs(to_run as u64);
     for point in mine {
         let mut scene = point.scene.clone();
         if done.contains(&scene.hash) {
@@ -258,30 +270,35 @@ pub fn main(args: &Args) -> Result<(), CliError> {
             .iter()
             .map(|(k, v)| format!("{k} = {v}"))
             .collect();
-        if !args.quiet {
-            eprintln!(
-                "point {} of {} ({}), scene {}",
-                point.index + 1,
-                sweep.points.len(),
-                what.join(", "),
-                scene.hash
-            );
-        }
-        print_warnings(&scene);
+        progress.line(&format!(
+            "point {} of {} ({}), scene {}",
+            point.index + 1,
+            sweep.points.len(),
+            what.join(", "),
+            scene.hash
+        ));
+        runs.set_message(what.join(", "));
+        print_warnings(&scene, progress);
         let dir = args.out.join("runs").join(&scene.hash);
         // A run cut short by an earlier, interrupted sweep goes on from its checkpoint.
         let resume = dir.join(CHECKPOINT_FILE).is_file();
-        match run_scene(&scene, &dir, args.quiet, resume) {
+        match run_scene(&scene, &dir, progress, resume) {
             Ok(summary) => {
                 append(&csv_path, &csv_line(&row(point, &summary, &columns))?)?;
                 ran += 1;
             }
             Err(e) => {
-                eprintln!("error: point {} ({}): {e}", point.index, what.join(", "));
+                progress.warn(&format!(
+                    "error: point {} ({}): {e}",
+                    point.index,
+                    what.join(", ")
+                ));
                 failed.push(point.index);
             }
         }
+        runs.inc(1);
     }
+    runs.finish_and_clear();
     println!(
         "shard {k}/{n}: ran {ran}, skipped {skipped} already in {}, failed {}",
         csv_path.display(),

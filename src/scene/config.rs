@@ -1,7 +1,7 @@
 //! The scene file as written: serde structs mirroring the TOML sections one to one
 //! (`[particles]`, `[contact]`, `[cell]`, `[control]`, `[run]`, `[measure]`, `[fluid]`,
 //! `[lubrication]`, `[cohesion]`, `[gravity]`, `[profiles]`, `[[species]]`, `[[pair]]`,
-//! `[mixture]`), unknown keys denied.
+//! `[mixture]`, `[output]`), unknown keys denied.
 //! Nothing is checked or resolved here beyond the types; `validate` turns a `SceneConfig`
 //! into the engine's plain `SimParams`.
 
@@ -46,6 +46,17 @@ pub struct SceneConfig {
     /// Optional: number and size ratio of a two-species mixture (sweepable).
     #[serde(default)]
     pub mixture: Option<super::species::MixtureConfig>,
+    /// Optional: what the run writes besides its summary (particle snapshots).
+    #[serde(default)]
+    pub output: Option<OutputConfig>,
+}
+
+/// `[output]`: files for a person to look at; none changes the physics or the scene hash.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputConfig {
+    /// Shear strain between particle snapshots (VTU for ParaView, `snapshot`); off when absent.
+    pub snapshot_strain: Option<f64>,
 }
 
 /// `[gravity]`.

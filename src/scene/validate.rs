@@ -62,6 +62,8 @@ pub struct Resolved {
     pub params: SimParams,
     /// Strain between checkpoints (issue 8).
     pub checkpoint_strain: f64,
+    /// Strain between particle snapshots (`output.snapshot_strain`); `None`: no snapshots.
+    pub snapshot_strain: Option<f64>,
     /// The stress ratio reported as `mu`.
     pub friction: FrictionDefinition,
     /// κ = kn/(P d) when the scene gave it.
@@ -421,6 +423,22 @@ fn run(
     ))
 }
 
+/// `output.snapshot_strain`: positive, and no finer than the samples (snapshots are taken
+/// at samples, see `snapshot::series`).
+fn snapshot_strain(cfg: &SceneConfig, run: &RunParams) -> Result<Option<f64>, String> {
+    let Some(s) = cfg.output.as_ref().and_then(|o| o.snapshot_strain) else {
+        return Ok(None);
+    };
+    let s = check("output.snapshot_strain", s, Range::POSITIVE)?;
+    if s < run.sample_strain {
+        return Err(format!(
+            "output.snapshot_strain = {s} is below run.sample_strain = {}: snapshots are taken at samples",
+            run.sample_strain
+        ));
+    }
+    Ok(Some(s))
+}
+
 /// Validate a parsed scene; relative paths are taken from `base_dir` (the scene's folder).
 pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> {
     let mut warnings = Vec::new();
@@ -461,6 +479,7 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
     }
     let profiles = wall_shear::profiles(cfg, particles.diameter)?;
     let (run, checkpoint_strain) = run(cfg, base_dir, &mut warnings)?;
+    let snapshot_strain = snapshot_strain(cfg, &run)?;
     let suspension = match (lubrication, fluid.as_ref()) {
         (Some(lubrication), Some(f)) => Some(SuspensionParams {
             fluid_density: f.density,
@@ -482,6 +501,7 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
             suspension,
         },
         checkpoint_strain,
+        snapshot_strain,
         friction: cfg.measure.friction,
         stiffness_ratio,
         inertial_number,

@@ -177,6 +177,11 @@ pub trait ShearObserver {
     fn sample(&mut self, s: &Sample);
     /// The simulation at a checkpoint (every `checkpoint_strain`, right after a sample).
     fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError>;
+    /// The simulation right after each sample, before a checkpoint (outputs that keep their
+    /// own cadence, e.g. particle snapshots); by default nothing.
+    fn after_sample(&mut self, _sim: &Simulation) -> Result<(), SimError> {
+        Ok(())
+    }
 }
 
 /// A plain sample callback as an observer without checkpoints.
@@ -320,6 +325,11 @@ impl Simulation {
     /// The pair list (read-only: pairs, histories, forces of the last evaluation).
     pub fn pair_list(&self) -> &super::neighbour::PairList {
         &self.pipe.list
+    }
+    /// Whether the pair list holds the forces of the current state (not after a change from
+    /// outside, e.g. a loaded packing, until the next step or sample).
+    pub fn forces_current(&self) -> bool {
+        self.pipe.forces_valid
     }
     /// Wall-clock seconds spent per stage so far.
     pub fn stage_times(&self) -> StageTimes {
@@ -562,6 +572,7 @@ impl Simulation {
             self.shear_strain += k as f64 * step_strain;
             let s = self.sample_now()?;
             observer.sample(&s);
+            observer.after_sample(self)?;
             if self.shear_steps % checkpoint_every == 0 && self.shear_steps < total {
                 observer.checkpoint(self)?;
             }

@@ -194,14 +194,14 @@ impl Simulation {
     /// Shear a wall-shear cell for `strain` (top-wall displacement / initial gap), calling
     /// `on_snapshot` with the world and the pair list `snapshots` times per sample interval
     /// (evenly spaced, the last at the sample; the hook the coarse-grained profiles hang on)
-    /// and `on_sample` with the sample and the world every ~`sample_strain`.
+    /// and `on_sample` with the sample, the world and the pair list every ~`sample_strain`.
     pub fn run_wall_shear(
         &mut self,
         strain: f64,
         sample_strain: f64,
         snapshots: u64,
         on_snapshot: &mut dyn FnMut(&World, &PairList),
-        on_sample: &mut dyn FnMut(&Sample, &World),
+        on_sample: &mut dyn FnMut(&Sample, &World, &PairList),
     ) -> Result<ShearReport, SimError> {
         let (wp, lay) = wall_setup(self)?;
         if !(strain >= 0.0 && sample_strain > 0.0) {
@@ -254,7 +254,7 @@ impl Simulation {
             if let WallDrive::Velocity(u) = wp.drive {
                 speed = u.abs();
             }
-            on_sample(&s, &self.world);
+            on_sample(&s, &self.world, &self.pipe.list);
         }
         Ok(ShearReport {
             steps: self.world.steps - first,
