@@ -93,7 +93,10 @@ impl Progress {
         if self.mode == Mode::Bars {
             bar.enable_steady_tick(SPINNER_TICK);
         }
-        Phase { bar }
+        Phase {
+            bar,
+            multi: self.multi.clone(),
+        }
     }
 
     /// A bar over the shear strain of a run, from `done` (a resumed run) to `total`.
@@ -120,11 +123,17 @@ impl Progress {
         bar.reset_eta();
         StrainBar {
             bar,
+            multi: self.multi.clone(),
             lines: self.mode == Mode::Lines,
             total,
             start: Instant::now(),
             last_line: 0.0,
         }
+    }
+
+    /// Take a finished bar's line off the terminal.
+    pub fn remove(&self, bar: &ProgressBar) {
+        self.multi.remove(bar);
     }
 
     /// A bar over the `total` runs of a sweep.
@@ -139,20 +148,30 @@ impl Progress {
     }
 }
 
-/// The spinner of a phase (see `Progress::phase`); cleared on `finish` or drop.
+/// The spinner of a phase (see `Progress::phase`); cleared on drop.
 pub struct Phase {
     bar: ProgressBar,
+    multi: MultiProgress,
+}
+
+/// Clear `bar` and take its line off the terminal (the bars below move up).
+fn close(bar: &ProgressBar, multi: &MultiProgress) {
+    if !bar.is_finished() {
+        bar.finish_and_clear();
+        multi.remove(bar);
+    }
 }
 
 impl Drop for Phase {
     fn drop(&mut self) {
-        self.bar.finish_and_clear();
+        close(&self.bar, &self.multi);
     }
 }
 
 /// The strain bar of a run (see `Progress::strain`); cleared on drop.
 pub struct StrainBar {
     bar: ProgressBar,
+    multi: MultiProgress,
     /// Plain lines instead of a bar.
     lines: bool,
     total: f64,
@@ -191,13 +210,13 @@ impl StrainBar {
 impl StrainBar {
     /// Clear the bar (the run's shear is over).
     pub fn finish(&self) {
-        self.bar.finish_and_clear();
+        close(&self.bar, &self.multi);
     }
 }
 
 impl Drop for StrainBar {
     fn drop(&mut self) {
-        self.bar.finish_and_clear();
+        close(&self.bar, &self.multi);
     }
 }
 

@@ -299,6 +299,7 @@ pub fn run_sweep(args: &Args, progress: &Progress) -> Result<(), CliError> {
         runs.inc(1);
     }
     runs.finish_and_clear();
+    progress.remove(&runs);
     println!(
         "shard {k}/{n}: ran {ran}, skipped {skipped} already in {}, failed {}",
         csv_path.display(),
