@@ -100,6 +100,19 @@ pub struct FluidConfig {
     pub viscosity: f64,
     /// ρ_f, kg/m³.
     pub density: f64,
+    /// One-body drag on each sphere relative to the affine flow (default "none").
+    #[serde(default)]
+    pub drag: FluidDragName,
+}
+
+/// `fluid.drag`: "none" (default; only the pair lubrication acts) or "stokes" (Stokes'
+/// force −3π η_f d (v − γ̇ y e_x) and torque −π η_f d³ (ω + γ̇/2 e_z) on every sphere).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FluidDragName {
+    #[default]
+    None,
+    Stokes,
 }
 
 /// `lubrication.tangential`.

@@ -1,12 +1,14 @@
-//! The suspension keys of a scene (issue 6): `[fluid]` → `FluidParams`, `[lubrication]` →
+//! The suspension keys of a scene (issue 6): `[fluid]` → `FluidParams` (with the optional
+//! one-body drag `fluid.drag`), `[lubrication]` →
 //! the validated `sim::contact::lubrication::Lubrication`, and `control.viscous_number`
 //! (Iv = η_f γ̇ / P, Boyer et al. 2011) resolved into the imposed shear rate.
 
 use super::checks::{check, Range};
-use super::config::{FluidConfig, LubricationConfig, TangentialLubricationName};
+use super::config::{FluidConfig, FluidDragName, LubricationConfig, TangentialLubricationName};
 use crate::sim::contact::lubrication::{
     Lubrication, TangentialLubrication, DEFAULT_CUTOFF, DEFAULT_ROUGHNESS,
 };
+use crate::sim::stokes_drag::StokesDrag;
 use crate::sim::Target;
 
 /// Largest gap cut-off, in mean radii: Chèvremont's Yade law drops a lubricated pair beyond
@@ -22,6 +24,8 @@ pub struct FluidParams {
     pub viscosity: f64,
     /// ρ_f, kg/m³.
     pub density: f64,
+    /// `fluid.drag = "stokes"`: one-body Stokes drag relative to the affine flow.
+    pub stokes_drag: bool,
 }
 
 /// `[fluid]` → `FluidParams`.
@@ -30,6 +34,21 @@ pub fn fluid(cfg: Option<&FluidConfig>) -> Result<Option<FluidParams>, String> {
     Ok(Some(FluidParams {
         viscosity: check("fluid.viscosity", f.viscosity, Range::POSITIVE)?,
         density: check("fluid.density", f.density, Range::POSITIVE)?,
+        stokes_drag: f.drag == FluidDragName::Stokes,
+    }))
+}
+
+/// The one-body drag of `fluid`, if it asks for one; it acts in the lubrication stage, so it
+/// needs `[lubrication]` (`lubricated`).
+pub fn drag(fluid: Option<&FluidParams>, lubricated: bool) -> Result<Option<StokesDrag>, String> {
+    let Some(f) = fluid.filter(|f| f.stokes_drag) else {
+        return Ok(None);
+    };
+    if !lubricated {
+        return Err("fluid.drag = \"stokes\" needs a [lubrication] section (the drag acts with the lubrication forces)".into());
+    }
+    Ok(Some(StokesDrag {
+        viscosity: f.viscosity,
     }))
 }
 
@@ -110,6 +129,7 @@ mod tests {
     const WATER_GLYCEROL: FluidParams = FluidParams {
         viscosity: 2.0,
         density: 1200.0,
+        stokes_drag: false,
     };
 
     fn lub_cfg(roughness: Option<f64>, cutoff: Option<f64>) -> LubricationConfig {
@@ -189,9 +209,21 @@ mod tests {
         let bad = FluidConfig {
             viscosity: -1.0,
             density: 1000.0,
+            drag: FluidDragName::None,
         };
         assert!(fluid(Some(&bad))
             .unwrap_err()
             .starts_with("fluid.viscosity must be"));
+        let stokes = FluidParams {
+            stokes_drag: true,
+            ..WATER_GLYCEROL
+        };
+        let e = drag(Some(&stokes), false).unwrap_err();
+        assert!(e.starts_with("fluid.drag = \"stokes\" needs a [lubrication]"), "{e}");
+        assert_eq!(
+            drag(Some(&stokes), true),
+            Ok(Some(StokesDrag { viscosity: 2.0 }))
+        );
+        assert_eq!(drag(Some(&WATER_GLYCEROL), true), Ok(None));
     }
 }

@@ -480,11 +480,13 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
     let profiles = wall_shear::profiles(cfg, particles.diameter)?;
     let (run, checkpoint_strain) = run(cfg, base_dir, &mut warnings)?;
     let snapshot_strain = snapshot_strain(cfg, &run)?;
+    let drag = suspension::drag(fluid.as_ref(), lubrication.is_some())?;
     let suspension = match (lubrication, fluid.as_ref()) {
         (Some(lubrication), Some(f)) => Some(SuspensionParams {
             fluid_density: f.density,
             lubrication,
             normal_scheme: NormalLubricationScheme::Maxwell,
+            drag,
         }),
         _ => None,
     };

@@ -14,6 +14,10 @@
 //! is carried across rebuilds and re-sorts keyed by the global particle ids (a sorted merge),
 //! so this stage never touches the contact list's own carry-over.
 //!
+//! With `fluid.drag = "stokes"` the stage also adds the one-body Stokes drag and torque of
+//! every sphere relative to the affine flow (`stokes_drag`) to its loads; without, no drag
+//! code runs (one branch per step, outside the particle loop).
+//!
 //! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
 //! lubrication forces, reduced per fixed chunk of pairs (deterministic whatever the threads).
 
@@ -25,6 +29,7 @@ use super::loads::ParticleLoads;
 use super::neighbour::{PairList, PairSlot, RollSlot};
 use super::params::{ElasticModel, NormalLubricationScheme, SimParams, SuspensionParams};
 use super::simulation::SimError;
+use super::stokes_drag::StokesDrag;
 use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
@@ -111,6 +116,8 @@ pub struct LubricationStage {
     saved: bool,
     /// Sums of the last evaluation.
     pub totals: LubricationTotals,
+    /// One-body Stokes drag relative to the affine flow, added to the loads (`None`: off).
+    pub drag: Option<StokesDrag>,
 }
 
 impl LubricationStage {
@@ -130,7 +137,14 @@ impl LubricationStage {
             carried: Vec::new(),
             saved: false,
             totals: LubricationTotals::default(),
+            drag: None,
         }
+    }
+
+    /// The same stage with the one-body Stokes drag `drag` added to its loads.
+    pub fn with_drag(mut self, drag: Option<StokesDrag>) -> LubricationStage {
+        self.drag = drag;
+        self
     }
 
     /// Whether the list must be rebuilt: a pair may have crossed the margin (`max_disp` the
@@ -223,6 +237,16 @@ impl LubricationStage {
             .enumerate()
             .with_min_len(LOAD_MIN_LEN)
             .for_each(|(i, (f, t))| (*f, *t) = gather(list, w.radius[i], i));
+        if let Some(drag) = &self.drag {
+            drag.add_loads(
+                &w.radius,
+                &w.vel,
+                &w.omega,
+                w.shear_rate,
+                &mut force,
+                &mut torque,
+            );
+        }
         self.list.loads.force = force;
         self.list.loads.torque = torque;
     }
@@ -360,7 +384,9 @@ pub fn lubricated_normal(
 
 /// Largest Δt the explicit lubrication terms allow for spheres of these radii (density ρs):
 /// `LUBRICATION_DT_SAFETY` times the network bound of the lightest pair (sheet §1.7 per pair,
-/// `LUBRICATED_NEIGHBOURS_AT_FLOOR` for the network) or the Maxwell spring's; ∞ without fluid.
+/// `LUBRICATED_NEIGHBOURS_AT_FLOOR` for the network, plus the one-body drag's own rate when
+/// it acts: the damping matrix is Σ_p P_p + D, ‖·‖ ≤ Z max‖P_p‖ + ‖D‖) or the Maxwell
+/// spring's; ∞ without fluid.
 pub fn timestep_limit(params: &SimParams, radii: &[f64]) -> Result<f64, SimError> {
     let Some(s) = &params.suspension else {
         return Ok(f64::INFINITY);
@@ -371,7 +397,12 @@ pub fn timestep_limit(params: &SimParams, radii: &[f64]) -> Result<f64, SimError
     let lim = s.lubrication.explicit_limits(r, r, m, m);
     // Each limit is 2/rate; the rates of the three explicit terms of one pair add up.
     let pair_rate = 2.0 / lim.tangential + 2.0 / lim.rolling + 2.0 / lim.twisting;
-    let network = 2.0 / (LUBRICATED_NEIGHBOURS_AT_FLOOR * pair_rate);
+    // The drag's larger rate is the rotational one, 10π η d/m (`StokesDrag::rates`).
+    let drag_rate = s.drag.map_or(0.0, |d| {
+        let (t, r) = d.rates(m, 2.0 * r);
+        t.max(r)
+    });
+    let network = 2.0 / (LUBRICATED_NEIGHBOURS_AT_FLOOR * pair_rate + drag_rate);
     let bound = network.min(law.maxwell.spring_dt_limit(0.5 * m));
     Ok(LUBRICATION_DT_SAFETY * bound)
 }
@@ -386,10 +417,8 @@ pub fn stage_for(
         return Ok(None);
     };
     let r_max = w.radius.iter().cloned().fold(0.0, f64::max);
-    Ok(Some(LubricationStage::new(
-        lubricated_normal(params, s)?,
-        s.normal_scheme,
-        r_max,
-        margin,
-    )))
+    Ok(Some(
+        LubricationStage::new(lubricated_normal(params, s)?, s.normal_scheme, r_max, margin)
+            .with_drag(s.drag),
+    ))
 }

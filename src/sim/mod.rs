@@ -6,6 +6,7 @@
 //! (linked cells + Verlet list + history), `forces` (pair kernel), `loads` (per-particle totals), `integrate` (velocity
 //! Verlet), `cell` (Lees–Edwards geometry), `barostat` (stress control), `timestep`,
 //! `prepare` (insertion + compression), `packing` (save/load), `rattlers` (backbone coordination), `simulation` (the API),
+//! `stokes_drag` (the optional one-body drag of a suspension),
 //! `walls` (the wall-driven shear cell's geometry and wall drive), `wall_shear` (its
 //! preparation and shear run).
 
@@ -27,6 +28,7 @@ pub mod presets;
 pub mod rattlers;
 pub mod rng;
 pub mod simulation;
+pub mod stokes_drag;
 pub mod timestep;
 pub mod vec3;
 pub mod wall_shear;

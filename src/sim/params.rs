@@ -40,6 +40,10 @@ pub struct SuspensionParams {
     pub lubrication: crate::sim::contact::lubrication::Lubrication,
     #[serde(default)]
     pub normal_scheme: NormalLubricationScheme,
+    /// One-body Stokes drag and torque relative to the affine flow (`fluid.drag = "stokes"`,
+    /// `sim::stokes_drag`); `None` (the default) runs no drag code.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag: Option<crate::sim::stokes_drag::StokesDrag>,
 }
 
 /// The grains: one species, or a mixture of `species`.
