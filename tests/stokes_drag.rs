@@ -114,10 +114,16 @@ fn a_sphere_released_in_the_shear_flow_relaxes_to_it_on_the_stokes_times() {
     assert!(worst_v < bound_t, "v'_x off by {worst_v}");
     assert!(worst_x < bound_t, "lag off by {worst_x}");
     assert!(worst_w < bound_r, "ω off by {worst_w}");
-    assert!(worst_kin < 2.0 * bound_t, "kinetic stress off by {worst_kin}");
+    assert!(
+        worst_kin < 2.0 * bound_t,
+        "kinetic stress off by {worst_kin}"
+    );
     // The drag's work is the peculiar kinetic energy lost: ½ m v₀² (1 − e^{−2t/τ}).
     let lost = 0.5 * m * (v0 * v0 - w.vel[0][0] * w.vel[0][0]);
-    assert!((drag_work / lost - 1.0).abs() < bound_t, "{drag_work} vs {lost}");
+    assert!(
+        (drag_work / lost - 1.0).abs() < bound_t,
+        "{drag_work} vs {lost}"
+    );
     // Relaxed: the sphere moves with the flow (v' → 0, ω → −γ̇/2).
     assert!(w.vel[0][0].abs() < 0.01 * v0.abs());
     assert!((w.omega[0][2] + 0.5 * SHEAR_RATE).abs() < 1e-6 * SHEAR_RATE);

@@ -110,7 +110,10 @@ fn check_fig7(normal: &[(Estimate, Estimate)], all: &[(Estimate, Estimate)]) {
     // With the tangential term: φ decreases at every step, by more than twice its error.
     for k in 1..n {
         let (d, e) = drop(all[k - 1].1, all[k].1);
-        assert!(d > 2.0 * e, "φ not decreasing from Iv step {k}: drop {d} ± {e}");
+        assert!(
+            d > 2.0 * e,
+            "φ not decreasing from Iv step {k}: drop {d} ± {e}"
+        );
     }
     let (d_all, e_all) = drop(all[0].1, all[n - 1].1);
     let (d_norm, e_norm) = drop(normal[0].1, normal[n - 1].1);
@@ -120,7 +123,10 @@ fn check_fig7(normal: &[(Estimate, Estimate)], all: &[(Estimate, Estimate)]) {
     // Seed 000: "the normal lubrication alone ... overestimate[s] the solid fraction".
     for (k, (a, b)) in normal.iter().zip(all).enumerate() {
         let (d, e) = drop(a.1, b.1);
-        assert!(d > 3.0 * e, "normal-only φ not above at Iv step {k}: {d} ± {e}");
+        assert!(
+            d > 3.0 * e,
+            "normal-only φ not above at Iv step {k}: {d} ± {e}"
+        );
     }
     // Normal term alone: nearly flat, the drop a small fraction of the other's.
     assert!(

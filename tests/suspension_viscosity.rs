@@ -30,8 +30,8 @@ use std::path::Path;
 const PHI_M_BAND: (f64, f64) = (0.55, 0.66);
 
 fn scene() -> SimParams {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("examples/scenes/shear_suspension_volume.toml");
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/shear_suspension_volume.toml");
     rheocal::scene::load(&path).unwrap().params().clone()
 }
 
@@ -87,7 +87,13 @@ fn run(
 }
 
 /// Fit `law` (with `free` optional parameters freed, `fixed` held) to (φ, η_s ± err).
-fn fit(law: &str, free: &[&str], fixed: &[(&str, f64)], phi: &[f64], eta: &[Estimate]) -> FitReport {
+fn fit(
+    law: &str,
+    free: &[&str],
+    fixed: &[(&str, f64)],
+    phi: &[f64],
+    eta: &[Estimate],
+) -> FitReport {
     let v: Vec<f64> = eta.iter().map(|e| e.value).collect();
     let e: Vec<f64> = eta.iter().map(|e| e.err).collect();
     let rec = Records::from_columns(&[("phi", phi), ("eta_s", &v), ("eta_s_err", &e)]);
@@ -121,7 +127,12 @@ fn assert_increasing(phi: &[f64], eta: &[Estimate]) {
     for k in 1..eta.len() {
         let d = eta[k].value - eta[k - 1].value;
         let e = eta[k].err.hypot(eta[k - 1].err);
-        assert!(d > 2.0 * e, "η_s({}) − η_s({}) = {d} ± {e}", phi[k], phi[k - 1]);
+        assert!(
+            d > 2.0 * e,
+            "η_s({}) − η_s({}) = {d} ± {e}",
+            phi[k],
+            phi[k - 1]
+        );
     }
 }
 

@@ -219,7 +219,10 @@ mod tests {
             ..WATER_GLYCEROL
         };
         let e = drag(Some(&stokes), false).unwrap_err();
-        assert!(e.starts_with("fluid.drag = \"stokes\" needs a [lubrication]"), "{e}");
+        assert!(
+            e.starts_with("fluid.drag = \"stokes\" needs a [lubrication]"),
+            "{e}"
+        );
         assert_eq!(
             drag(Some(&stokes), true),
             Ok(Some(StokesDrag { viscosity: 2.0 }))

@@ -418,7 +418,12 @@ pub fn stage_for(
     };
     let r_max = w.radius.iter().cloned().fold(0.0, f64::max);
     Ok(Some(
-        LubricationStage::new(lubricated_normal(params, s)?, s.normal_scheme, r_max, margin)
-            .with_drag(s.drag),
+        LubricationStage::new(
+            lubricated_normal(params, s)?,
+            s.normal_scheme,
+            r_max,
+            margin,
+        )
+        .with_drag(s.drag),
     ))
 }
