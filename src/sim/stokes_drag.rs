@@ -126,9 +126,10 @@ mod tests {
         let gd = 7.0;
         assert_eq!(DRAG.force(1e-3, [0.0; 3]), [0.0; 3]);
         assert_eq!(DRAG.torque(1e-3, [0.0, 0.0, -0.5 * gd], gd), [0.0; 3]);
-        // At rest in the lab frame the torque drives it towards −γ̇/2: T_z = +π η d³ γ̇/2.
+        // At rest in the lab frame the torque spins it towards Ω∞ = −γ̇/2: T_z = −π η d³ γ̇/2.
         let t = DRAG.torque(1e-3, [0.0; 3], gd);
-        assert!((t[2] - PI * 1e-3 * 1e-9 * 0.5 * gd).abs() < 1e-20);
+        assert!((t[2] + PI * 1e-3 * 1e-9 * 0.5 * gd).abs() < 1e-24);
+        assert_eq!((t[0], t[1]), (0.0, 0.0));
     }
 
     #[test]
