@@ -30,7 +30,8 @@ fn profile_integrates_to_total_mass_momentum_and_contact_stress() {
         mabs += m * norm2(w.vel[i]).sqrt();
     }
     let mut fl = [[0.0; 3]; 3];
-    for s in &list.slots {
+    for p in 0..list.len() {
+        let s = list.slot(p);
         let l = w
             .cell
             .min_image(sub(w.pos[s.i as usize], w.pos[s.j as usize]));

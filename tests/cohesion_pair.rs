@@ -52,8 +52,8 @@ fn force_at(model: &ContactModel, w: &mut World, list: &mut PairList, x: f64) ->
     w.pos[1] = [w.pos[0][0] + x, w.pos[0][1], w.pos[0][2]];
     let mut partial: Vec<ContactSums> = Vec::new();
     rheocal::with_contact_law!(*model, law => pair_forces(&law, w, list, &mut partial, 1e-7, true));
-    // Slot force is on i = 0 (n from 1 to 0 = −x): the force on 1 along +x is +slot.force[0]·(−1)·(−1).
-    -list.slots[0].force[0]
+    // The pair's force is on i = 0 (n from 1 to 0 = −x): the force on 1 along +x is +slot.force[0]·(−1)·(−1).
+    -list.force[0][0]
 }
 
 fn pair() -> (World, PairList) {

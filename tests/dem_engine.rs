@@ -44,10 +44,9 @@ fn one_and_two_threads_give_bit_identical_trajectories() {
 /// Tangential histories keyed by global ids, oriented from the smaller id to the larger.
 fn histories(sim: &Simulation) -> Vec<((u32, u32), [u64; 3])> {
     let w = sim.world();
-    let mut h: Vec<((u32, u32), [u64; 3])> = sim
-        .pair_list()
-        .slots
-        .iter()
+    let list = sim.pair_list();
+    let mut h: Vec<((u32, u32), [u64; 3])> = (0..list.len())
+        .map(|p| list.slot(p))
         .filter(|s| s.xi != [0.0; 3])
         .map(|s| {
             let (a, b) = (w.id[s.i as usize], w.id[s.j as usize]);

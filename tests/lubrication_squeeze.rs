@@ -76,7 +76,7 @@ fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
     stage.build(&w);
     assert_eq!(stage.list.len(), 1);
     // The Maxwell element already carries F (n from j = 1 to i = 0 is −y).
-    stage.list.slots[0].xi = [0.0, -FORCE, 0.0];
+    stage.list.xi[0] = [0.0, -FORCE, 0.0];
     let (mut disp, mut partial) = (vec![[0.0; 3]; 2], Vec::new());
     let mut out = Vec::with_capacity(steps);
     for k in 0..steps {
@@ -88,7 +88,7 @@ fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
         // The spheres never touch: the lubrication loads are all the loads.
         advance(&mut w, &stage.list, &mut disp, &mut partial, DT);
         let h = w.pos[1][1] - w.pos[0][1] - 2.0 * A;
-        let f = -stage.list.slots[0].xi[1];
+        let f = -stage.list.xi[0][1];
         let u = match scheme {
             NormalLubricationScheme::Maxwell => h + f / STIFFNESS,
             NormalLubricationScheme::Explicit => h,

@@ -107,7 +107,10 @@ fn a_sheared_packing_reads_back_exactly_and_its_forces_add_up() {
         assert_eq!(lab[0], pec[0] + rate * y);
     }
     // Σ_i Σ|F| = 2 Σ_c |F_c|, and |Σ_c F_c| ≤ Σ_c |F_c| for each particle (equal for one).
-    let contacts: Vec<_> = list.slots.iter().filter(|s| s.touching).collect();
+    let contacts: Vec<_> = (0..list.len())
+        .map(|p| list.slot(p))
+        .filter(|s| s.touching)
+        .collect();
     assert!(
         contacts.len() > w.len(),
         "a dense packing: {}",

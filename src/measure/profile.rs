@@ -132,7 +132,7 @@ impl Profile {
         }
     }
 
-    /// The profile of one snapshot: particles of `w`, the forces in `list`'s slots.
+    /// The profile of one snapshot: particles of `w`, the forces of `list`'s pairs.
     pub fn snapshot(k: &Kernel, grid: ProfileGrid, w: &World, list: &PairList) -> Profile {
         let mut p = Profile::empty(grid, w.shear_rate);
         let area = w.cell.l[0] * w.cell.l[2];
@@ -156,16 +156,15 @@ impl Profile {
                 }
             });
         }
-        for s in &list.slots {
-            if s.force == [0.0; 3] {
+        for (q, &f) in list.force.iter().enumerate() {
+            if f == [0.0; 3] {
                 continue;
             }
-            let (i, j) = (s.i as usize, s.j as usize);
+            let (i, j) = (list.i[q] as usize, list.j[q] as usize);
             if !w.is_grain(i) && !w.is_grain(j) {
                 continue;
             }
             let l = w.cell.min_image(sub(w.pos[i], w.pos[j]));
-            let f = s.force;
             spread_segment(k, &grid, w.pos[j][1], l[1], |b, psi| {
                 let wgt = psi / area;
                 for a in 0..3 {

@@ -121,14 +121,15 @@ impl Simulation {
     pub fn state(&self) -> SimState {
         let w = &self.world;
         let pipe = &self.pipe;
-        let slots = pipe
-            .list
-            .slots
-            .iter()
-            .map(|s| PairSlot {
-                i: w.id[s.i as usize],
-                j: w.id[s.j as usize],
-                ..*s
+        let list = &pipe.list;
+        let slots = (0..list.len())
+            .map(|p| {
+                let s = list.slot(p);
+                PairSlot {
+                    i: w.id[s.i as usize],
+                    j: w.id[s.j as usize],
+                    ..s
+                }
             })
             .collect();
         SimState {
@@ -140,7 +141,7 @@ impl Simulation {
             shear_strain: self.shear_strain,
             shear_steps: self.shear_steps,
             slots,
-            roll: pipe.list.roll.clone(),
+            roll: list.roll.iter().map(|&torque| RollSlot { torque }).collect(),
             builds: pipe.list.builds,
             load_force: pipe.list.loads.force.clone(),
             load_torque: pipe.list.loads.torque.clone(),
@@ -216,20 +217,10 @@ impl Simulation {
             return Err("rolling histories do not match the pairs".into());
         }
         let list = &mut self.pipe.list;
-        list.row_start.clear();
-        list.row_start.resize(n + 1, 0);
-        for p in &slots {
-            list.row_start[p.i as usize + 1] += 1;
-        }
-        for k in 0..n {
-            list.row_start[k + 1] += list.row_start[k];
-        }
-        list.slots = slots;
-        list.roll = s.roll;
+        list.restore_pairs(n, &slots, &s.roll);
         list.builds = s.builds;
         list.loads.force = s.load_force;
         list.loads.torque = s.load_torque;
-        list.transpose(n);
         let pipe = &mut self.pipe;
         pipe.disp = s.disp;
         pipe.contact = s.contact;

@@ -6,7 +6,7 @@
 
 use super::contact::{ContactLaw, PairKinematics};
 use super::loads::Reaction;
-use super::neighbour::{PairList, PairSlot, RollSlot};
+use super::neighbour::{PairList, PairsMut};
 use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
@@ -84,29 +84,14 @@ fn pair_forces_with<L: ContactLaw, const FULL: bool>(
     let n = w.len();
     let chunks = n.div_ceil(ROW_CHUNK);
     partial.resize(chunks, ContactSums::default());
-    let PairList {
-        slots,
-        roll,
-        row_start,
-        loads,
-        ..
-    } = list;
-    assert!(row_start.len() == n + 1 && (!L::ROLLING || roll.len() == slots.len()));
+    let (pairs, loads, rows) = list.pairs_mut();
+    assert!(rows.len() == n + 1 && (!L::ROLLING || pairs.roll.len() == pairs.len()));
     loads.prepare(n, chunks);
     // Each chunk takes the pairs of its rows (contiguous: the list is sorted by i).
-    let mut parts: Vec<(&mut [PairSlot], &mut [RollSlot])> = Vec::with_capacity(chunks);
-    let (mut rest, mut rest_roll) = (&mut slots[..], &mut roll[..]);
-    for c in 0..chunks {
+    let parts = pairs.split_lengths((0..chunks).map(|c| {
         let (a, b) = (c * ROW_CHUNK, ((c + 1) * ROW_CHUNK).min(n));
-        let len = (row_start[b] - row_start[a]) as usize;
-        let (mine, others) = std::mem::take(&mut rest).split_at_mut(len);
-        rest = others;
-        let (mine_roll, others_roll) =
-            std::mem::take(&mut rest_roll).split_at_mut(if L::ROLLING { len } else { 0 });
-        rest_roll = others_roll;
-        parts.push((mine, mine_roll));
-    }
-    let rows = &row_start[..];
+        (rows[b] - rows[a]) as usize
+    }));
     parts
         .into_par_iter()
         .zip(loads.force.par_chunks_mut(ROW_CHUNK))
@@ -114,15 +99,14 @@ fn pair_forces_with<L: ContactLaw, const FULL: bool>(
         .zip(loads.reactions.par_iter_mut())
         .zip(partial.par_iter_mut())
         .enumerate()
-        .for_each(|(c, (((((s, r), force), torque), reactions), out))| {
+        .for_each(|(c, ((((pairs, force), torque), reactions), out))| {
             let out_rows = RowLoads {
                 first: c * ROW_CHUNK,
                 force,
                 torque,
                 reactions,
             };
-            let roll = if L::ROLLING { Some(r) } else { None };
-            *out = chunk::<L, FULL>(law, w, rows, s, roll, out_rows, dt);
+            *out = chunk::<L, FULL>(law, w, rows, pairs, out_rows, dt);
         });
     loads.scatter();
     let mut total = ContactSums::default();
@@ -152,8 +136,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     law: &L,
     w: &World,
     rows: &[u32],
-    slots: &mut [PairSlot],
-    roll: Option<&mut [RollSlot]>,
+    pairs: PairsMut,
     out: RowLoads,
     dt: f64,
 ) -> ContactSums {
@@ -176,19 +159,31 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             && inv_mass.len() == n_particles
     );
     out.reactions.clear();
-    // Each row takes its slots off the front of the chunk's (no per-pair index check).
-    let mut rest = slots;
-    let mut rest_roll: &mut [RollSlot] = roll.unwrap_or(&mut []);
+    let PairsMut {
+        j: js,
+        touching,
+        xi,
+        force,
+        lever,
+        roll,
+        ..
+    } = pairs;
+    let m = js.len();
+    assert!(
+        touching.len() == m
+            && xi.len() == m
+            && force.len() == m
+            && lever.len() == m
+            && (!L::ROLLING || roll.len() == m)
+    );
+    // The chunk's pairs are those of its rows: pair p of the list is local index p − base.
+    let base = rows[out.first] as usize;
     for (row, (force_i, torque_i)) in out.force.iter_mut().zip(out.torque.iter_mut()).enumerate() {
         let i = out.first + row;
         assert!(i < n_particles);
-        let first_pair = rows[i] as usize;
-        let len = rows[i + 1] as usize - first_pair;
-        let (row_slots, tail) = std::mem::take(&mut rest).split_at_mut(len);
-        rest = tail;
-        let (row_roll, tail_roll) =
-            std::mem::take(&mut rest_roll).split_at_mut(if L::ROLLING { len } else { 0 });
-        rest_roll = tail_roll;
+        let (start, end) = (rows[i] as usize - base, rows[i + 1] as usize - base);
+        // One check per row: every local index of the row is below m (no per-pair check).
+        assert!(start <= end && end <= m);
         // What the row's pairs share about particle i.
         let (pos_i, ri, vel_i, vel_pred_i, wi, imi) = (
             pos[i],
@@ -200,8 +195,8 @@ fn chunk<L: ContactLaw, const FULL: bool>(
         );
         let mut f_sum = [0.0; 3];
         let mut t_sum = [0.0; 3];
-        for (q, s) in row_slots.iter_mut().enumerate() {
-            let j = s.j as usize;
+        for q in start..end {
+            let j = js[q] as usize;
             assert!(j < n_particles);
             // SAFETY: j < n_particles, the common length of every per-particle array
             // (asserted above; one compare per pair against seven indexed loads).
@@ -211,12 +206,6 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             let r2 = norm2(l);
             let rj = at1(radius, j);
             let rs = ri + rj;
-            let mut dummy = [0.0; 3];
-            let hist_r = if L::ROLLING {
-                &mut row_roll[q].torque
-            } else {
-                &mut dummy
-            };
             // Species only matter to a cohesive law (a dry kernel never reads them).
             let species = if L::COHESIVE {
                 [species_of(w, i), species_of(w, j)]
@@ -225,19 +214,21 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             };
             // A cohesive bond (the pair interacted at the last step) survives separation up
             // to the law's reach; a dry law compiles this test away.
-            let bonded = L::COHESIVE && s.touching && {
+            let bonded = L::COHESIVE && touching[q] && {
                 let reach = rs + law.bond_reach(species, ri * rj / rs);
                 r2 < reach * reach
             };
             if r2 >= rs * rs && !bonded {
                 // Not touching: clear the slot (once — most listed pairs stay apart for many
                 // steps).
-                if s.touching {
-                    s.xi = [0.0; 3];
-                    s.force = [0.0; 3];
-                    s.lever = [0.0; 3];
-                    *hist_r = [0.0; 3];
-                    s.touching = false;
+                if touching[q] {
+                    xi[q] = [0.0; 3];
+                    force[q] = [0.0; 3];
+                    lever[q] = [0.0; 3];
+                    if L::ROLLING {
+                        roll[q] = [0.0; 3];
+                    }
+                    touching[q] = false;
                 }
                 continue;
             }
@@ -266,12 +257,15 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 radii: [ri, rj],
                 species,
             };
-            let resp = law.respond(&kin, dt, &mut s.xi, hist_r);
-            s.force = resp.force;
-            s.lever = resp.lever;
-            s.touching = true;
+            let mut m_roll = if L::ROLLING { roll[q] } else { [0.0; 3] };
+            let resp = law.respond(&kin, dt, &mut xi[q], &mut m_roll);
+            if L::ROLLING {
+                roll[q] = m_roll;
+            }
+            force[q] = resp.force;
+            lever[q] = resp.lever;
+            touching[q] = true;
             // Torques: R_i·lever + M on i, R_j·lever − M on j (M the rolling torque on i).
-            let m_roll = *hist_r;
             f_sum = add(f_sum, resp.force);
             t_sum = add(t_sum, axpy(m_roll, ri, resp.lever));
             out.reactions.push(Reaction {
@@ -302,7 +296,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 let ratio = overlap / rs;
                 if ratio > sums.max_overlap_ratio {
                     sums.max_overlap_ratio = ratio;
-                    sums.max_overlap_pair = first_pair + q;
+                    sums.max_overlap_pair = base + q;
                 }
             }
         }

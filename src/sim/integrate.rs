@@ -69,7 +69,7 @@ impl KineticSums {
     }
 }
 
-/// Force and torque on particle i, summed from the pair slots (rows, then the transposed
+/// Force and torque on particle i, summed from the pair outputs (rows, then the transposed
 /// index). The integrator reads the kernel's totals (`PairList::loads`) instead; this is the
 /// independent reference tests compare them with.
 pub fn gather(list: &PairList, radius: f64, i: usize) -> (V3, V3) {
@@ -77,18 +77,18 @@ pub fn gather(list: &PairList, radius: f64, i: usize) -> (V3, V3) {
     let mut lever = [0.0; 3];
     let mut roll = [0.0; 3];
     for p in list.row_start[i] as usize..list.row_start[i + 1] as usize {
-        f = add(f, list.slots[p].force);
-        lever = add(lever, list.slots[p].lever);
+        f = add(f, list.force[p]);
+        lever = add(lever, list.lever[p]);
         if list.rolling {
-            roll = add(roll, list.roll[p].torque);
+            roll = add(roll, list.roll[p]);
         }
     }
     for &p in &list.col_pair[list.col_start[i] as usize..list.col_start[i + 1] as usize] {
         let p = p as usize;
-        f = sub(f, list.slots[p].force);
-        lever = add(lever, list.slots[p].lever);
+        f = sub(f, list.force[p]);
+        lever = add(lever, list.lever[p]);
         if list.rolling {
-            roll = sub(roll, list.roll[p].torque);
+            roll = sub(roll, list.roll[p]);
         }
     }
     (f, axpy(roll, radius, lever))

@@ -5,7 +5,7 @@
 //! tangential lubrication forces and the rolling/twisting torques of every pair with surface
 //! gap h < cutoff·a (`contact::lubricated_pair`), in parallel with the contact list.
 //!
-//! Slots of this list reuse the contact slot layout, so `integrate::gather` sums them into
+//! Pairs of this list reuse the contact list's arrays, so `integrate::gather` sums them into
 //! per-particle loads (the list's own `loads`, then added to the contact loads the
 //! integrator reads): `force` is the force on i; the two torques are encoded exactly as
 //! lever = (T_i + T_j)/(R_i + R_j) and roll = T_i − R_i·lever, so that the gather's
@@ -26,7 +26,7 @@ use super::contact::lubrication::LubricationResponse;
 use super::contact::maxwell::MaxwellNormal;
 use super::integrate::gather;
 use super::loads::ParticleLoads;
-use super::neighbour::{PairList, PairSlot, RollSlot};
+use super::neighbour::{PairList, PairsMut};
 use super::params::{ElasticModel, NormalLubricationScheme, SimParams, SuspensionParams};
 use super::simulation::SimError;
 use super::stokes_drag::StokesDrag;
@@ -112,7 +112,7 @@ pub struct LubricationStage {
     pub margin: f64,
     partial: Vec<LubricationTotals>,
     carried: Vec<CarriedFilm>,
-    /// `carried` holds the history of the current slots (saved before a re-sort).
+    /// `carried` holds the history of the current pairs (saved before a re-sort).
     saved: bool,
     /// Sums of the last evaluation.
     pub totals: LubricationTotals,
@@ -153,7 +153,7 @@ impl LubricationStage {
         2.0 * max_disp + affine * self.list.reach(w) > self.margin
     }
 
-    /// Keep the Maxwell forces of the current slots by global ids (call before the world is
+    /// Keep the Maxwell forces of the current pairs by global ids (call before the world is
     /// re-sorted or the list rebuilt).
     pub fn save_history(&mut self, w: &World) {
         if self.saved {
@@ -161,17 +161,18 @@ impl LubricationStage {
         }
         self.saved = true;
         self.carried.clear();
-        for (s, r) in self.list.slots.iter().zip(&self.list.roll) {
-            if s.xi == [0.0; 3] && s.force == [0.0; 3] {
+        let list = &self.list;
+        for p in 0..list.len() {
+            if list.xi[p] == [0.0; 3] && list.force[p] == [0.0; 3] {
                 continue;
             }
-            let (key, flip) = id_key(w.id[s.i as usize], w.id[s.j as usize]);
+            let (key, flip) = id_key(w.id[list.i[p] as usize], w.id[list.j[p] as usize]);
             let c = CarriedFilm {
                 key,
-                xi: s.xi,
-                force: s.force,
-                lever: s.lever,
-                roll: r.torque,
+                xi: list.xi[p],
+                force: list.force[p],
+                lever: list.lever[p],
+                roll: list.roll[p],
             };
             self.carried.push(c.flipped(flip));
         }
@@ -183,14 +184,15 @@ impl LubricationStage {
         self.save_history(w);
         self.list.build(w);
         if !self.carried.is_empty() {
-            for (s, r) in self.list.slots.iter_mut().zip(self.list.roll.iter_mut()) {
-                let (key, flip) = id_key(w.id[s.i as usize], w.id[s.j as usize]);
+            let list = &mut self.list;
+            for p in 0..list.len() {
+                let (key, flip) = id_key(w.id[list.i[p] as usize], w.id[list.j[p] as usize]);
                 if let Ok(k) = self.carried.binary_search_by_key(&key, |c| c.key) {
                     let c = self.carried[k].flipped(flip);
-                    s.xi = c.xi;
-                    s.force = c.force;
-                    s.lever = c.lever;
-                    r.torque = c.roll;
+                    list.xi[p] = c.xi;
+                    list.force[p] = c.force;
+                    list.lever[p] = c.lever;
+                    list.roll[p] = c.roll;
                 }
             }
         }
@@ -198,20 +200,24 @@ impl LubricationStage {
         self.saved = false;
     }
 
-    /// Evaluate every listed pair: forces into the slots, the sums into `totals`.
+    /// Evaluate every listed pair: forces into the pair outputs, the sums into `totals`.
     pub fn forces(&mut self, w: &World, dt: f64) {
-        let chunks = self.list.slots.len().div_ceil(LUB_PAIR_CHUNK);
+        let m = self.list.len();
+        let chunks = m.div_ceil(LUB_PAIR_CHUNK);
         self.partial.resize(chunks, LubricationTotals::default());
         let (law, scheme) = (&self.law, self.scheme);
-        let list = &mut self.list;
-        list.slots
-            .par_chunks_mut(LUB_PAIR_CHUNK)
-            .zip(list.roll.par_chunks_mut(LUB_PAIR_CHUNK))
+        let parts = self
+            .list
+            .pairs_mut()
+            .0
+            .split_lengths((0..chunks).map(|c| LUB_PAIR_CHUNK.min(m - c * LUB_PAIR_CHUNK)));
+        parts
+            .into_par_iter()
             .zip(self.partial.par_iter_mut())
-            .for_each(|((s, r), out)| {
+            .for_each(|(pairs, out)| {
                 *out = match scheme {
-                    NormalLubricationScheme::Maxwell => chunk::<true>(law, w, s, r, dt),
-                    NormalLubricationScheme::Explicit => chunk::<false>(law, w, s, r, dt),
+                    NormalLubricationScheme::Maxwell => chunk::<true>(law, w, pairs, dt),
+                    NormalLubricationScheme::Explicit => chunk::<false>(law, w, pairs, dt),
                 }
             });
         let mut total = LubricationTotals::default();
@@ -289,26 +295,26 @@ fn step_stiffness<const MAXWELL: bool>(law: &LubricatedNormal, nu: f64, dt: f64)
 fn chunk<const MAXWELL: bool>(
     law: &LubricatedNormal,
     w: &World,
-    slots: &mut [PairSlot],
-    roll: &mut [RollSlot],
+    pairs: PairsMut,
     dt: f64,
 ) -> LubricationTotals {
     let mut sums = LubricationTotals::default();
     let lub = &law.lubrication;
-    for (s, r) in slots.iter_mut().zip(roll.iter_mut()) {
-        let (i, j) = (s.i as usize, s.j as usize);
+    let m = pairs.len();
+    assert_eq!(pairs.roll.len(), m, "the lubrication list keeps the torques");
+    for p in 0..m {
+        let (i, j) = (pairs.i[p] as usize, pairs.j[p] as usize);
         let l = w.cell.min_image(sub(w.pos[i], w.pos[j]));
         let (ri, rj) = (w.radius[i], w.radius[j]);
         let a = 0.5 * (ri + rj);
         let d = norm2(l).sqrt();
         if !lub.in_range(d - ri - rj, a) {
-            if s.xi != [0.0; 3] || s.force != [0.0; 3] {
-                *s = PairSlot {
-                    i: s.i,
-                    j: s.j,
-                    ..Default::default()
-                };
-                r.torque = [0.0; 3];
+            if pairs.xi[p] != [0.0; 3] || pairs.force[p] != [0.0; 3] {
+                pairs.xi[p] = [0.0; 3];
+                pairs.force[p] = [0.0; 3];
+                pairs.lever[p] = [0.0; 3];
+                pairs.touching[p] = false;
+                pairs.roll[p] = [0.0; 3];
             }
             continue;
         }
@@ -322,26 +328,26 @@ fn chunk<const MAXWELL: bool>(
             w_j: w.omega[j],
             shear_rate: w.shear_rate,
         };
-        let p = state.kinematics();
+        let k = state.kinematics();
         let (resp, f, nu): (LubricationResponse, f64, f64) = if MAXWELL {
-            let u = lub.gap(law.maxwell.fluid_gap(p.h, dot(s.xi, p.n)), a);
+            let u = lub.gap(law.maxwell.fluid_gap(k.h, dot(pairs.xi[p], k.n)), a);
             let nu = lub.normal_resistance(a, u);
-            let (resp, f) = law.respond(&p, dot(s.xi, p.n), dt);
+            let (resp, f) = law.respond(&k, dot(pairs.xi[p], k.n), dt);
             (resp, f, nu)
         } else {
-            let nu = lub.normal_resistance(a, lub.gap(p.h, a));
-            let resp = lub.respond(&p, None);
-            (resp, dot(resp.normal, p.n), nu)
+            let nu = lub.normal_resistance(a, lub.gap(k.h, a));
+            let resp = lub.respond(&k, None);
+            (resp, dot(resp.normal, k.n), nu)
         };
-        s.xi = scale(p.n, f);
-        s.force = add(resp.normal, resp.shear);
+        pairs.xi[p] = scale(k.n, f);
+        pairs.force[p] = add(resp.normal, resp.shear);
         let lever = scale(add(resp.torque_i, resp.torque_j), 1.0 / (ri + rj));
-        s.lever = lever;
-        r.torque = axpy(resp.torque_i, -ri, lever);
+        pairs.lever[p] = lever;
+        pairs.roll[p] = axpy(resp.torque_i, -ri, lever);
         sums.split.add_pair(&resp, l);
-        let k = step_stiffness::<MAXWELL>(law, nu, dt);
-        sums.stiffness_yy += k * p.n[1] * p.n[1] * l[1] * l[1];
-        sums.stiffness_iso += k * d * d;
+        let k_step = step_stiffness::<MAXWELL>(law, nu, dt);
+        sums.stiffness_yy += k_step * k.n[1] * k.n[1] * l[1] * l[1];
+        sums.stiffness_iso += k_step * d * d;
         sums.pairs += 1.0;
     }
     sums

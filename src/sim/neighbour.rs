@@ -6,6 +6,11 @@
 //! the pairs where it is the second member, in ascending pair order; the force gather walks
 //! both in a fixed order, so results do not depend on the thread count.
 //!
+//! The per-pair data are structure-of-arrays (`j`, `touching`, `xi`, `force`, `lever`, `roll`,
+//! and `i` for the passes that walk pairs rather than rows): the force kernel streams only the
+//! second members and the touching flags for the many listed pairs that do not touch, and
+//! reads the history only of those that do.
+//!
 //! History (tangential spring, rolling torque) is stored per pair. On a rebuild the old
 //! touching pairs are compacted into a sorted list and merged into the new (sorted) list —
 //! a linear merge, no hashing. On a re-sort the old pairs are first renamed to the new
@@ -18,7 +23,9 @@ use super::world::World;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-/// One pair of the list: its members, tangential history, and this step's force output.
+/// One pair as a record: its members, tangential history and last force output. The list
+/// keeps these fields in separate arrays (`PairList::i`, `j`, `xi`, ...); the record is what a
+/// checkpoint writes (`PairList::slot`, `PairList::restore_pairs`).
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct PairSlot {
     pub i: u32,
@@ -33,7 +40,7 @@ pub struct PairSlot {
     pub touching: bool,
 }
 
-/// Rolling history and output of one pair (kept only when rolling resistance is on).
+/// Rolling history of one pair as a record (the checkpoint's layout of `PairList::roll`).
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct RollSlot {
     /// Rolling torque on i (its own history), N·m; j gets −torque.
@@ -65,15 +72,28 @@ pub struct PairList {
     /// Verlet skin, m: pairs closer than Ri + Rj + skin are listed.
     pub skin: f64,
     pub rolling: bool,
-    pub slots: Vec<PairSlot>,
-    pub roll: Vec<RollSlot>,
+    /// First member i of each pair (the kernel walks rows, `row_start`, and never reads it).
+    pub i: Vec<u32>,
+    /// Second member j > i of each pair.
+    pub j: Vec<u32>,
+    /// The pair touched at the last force evaluation (its history and output are nonzero).
+    pub touching: Vec<bool>,
+    /// Tangential spring ξ (displacement of i relative to j at the contact), m.
+    pub xi: Vec<V3>,
+    /// Force on i at the last evaluation, N (j gets −force).
+    pub force: Vec<V3>,
+    /// Torque lever: torque_i = R_i·lever, torque_j = R_j·lever.
+    pub lever: Vec<V3>,
+    /// Rolling torque on i (its own history), N·m; j gets −roll. Kept only when `rolling`
+    /// (empty otherwise).
+    pub roll: Vec<V3>,
     pub row_start: Vec<u32>,
     pub col_start: Vec<u32>,
     pub col_pair: Vec<u32>,
     /// Rebuilds so far.
     pub builds: u64,
     /// Force and torque totals per particle of the last force evaluation (the kernel's
-    /// output beside the slots; renamed with the particles on a re-sort).
+    /// output beside the pairs; renamed with the particles on a re-sort).
     pub loads: ParticleLoads,
     cand: Vec<u32>,
     cand_len: Vec<u32>,
@@ -84,6 +104,73 @@ pub struct PairList {
     carried: Vec<Carried>,
     /// `carried` already holds the renamed history of a re-sort.
     renamed: bool,
+}
+
+/// Mutable views of the per-pair arrays over one range of pairs (what a kernel task owns);
+/// `roll` is empty when the list keeps no rolling history.
+pub struct PairsMut<'a> {
+    pub i: &'a [u32],
+    pub j: &'a [u32],
+    pub touching: &'a mut [bool],
+    pub xi: &'a mut [V3],
+    pub force: &'a mut [V3],
+    pub lever: &'a mut [V3],
+    pub roll: &'a mut [V3],
+}
+
+impl<'a> PairsMut<'a> {
+    /// Number of pairs in the range.
+    pub fn len(&self) -> usize {
+        self.j.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.j.is_empty()
+    }
+    /// The first `mid` pairs and the rest.
+    pub fn split_at(self, mid: usize) -> (PairsMut<'a>, PairsMut<'a>) {
+        let (i0, i1) = self.i.split_at(mid);
+        let (j0, j1) = self.j.split_at(mid);
+        let (t0, t1) = self.touching.split_at_mut(mid);
+        let (x0, x1) = self.xi.split_at_mut(mid);
+        let (f0, f1) = self.force.split_at_mut(mid);
+        let (l0, l1) = self.lever.split_at_mut(mid);
+        let (r0, r1) = if self.roll.is_empty() {
+            (self.roll, &mut [][..])
+        } else {
+            self.roll.split_at_mut(mid)
+        };
+        (
+            PairsMut {
+                i: i0,
+                j: j0,
+                touching: t0,
+                xi: x0,
+                force: f0,
+                lever: l0,
+                roll: r0,
+            },
+            PairsMut {
+                i: i1,
+                j: j1,
+                touching: t1,
+                xi: x1,
+                force: f1,
+                lever: l1,
+                roll: r1,
+            },
+        )
+    }
+    /// Split into consecutive ranges of the given lengths (their sum at most `len`).
+    pub fn split_lengths(self, lengths: impl Iterator<Item = usize>) -> Vec<PairsMut<'a>> {
+        let mut parts = Vec::new();
+        let mut rest = self;
+        for len in lengths {
+            let (mine, others) = rest.split_at(len);
+            parts.push(mine);
+            rest = others;
+        }
+        parts
+    }
 }
 
 /// The linked-cell grid of a build.
@@ -195,21 +282,19 @@ impl PairList {
             }
             self.cap = longest.next_power_of_two();
         }
-        // CSR rows and the slots.
+        // CSR rows and the pairs.
         self.row_start.clear();
         self.row_start.push(0);
-        self.slots.clear();
+        self.i.clear();
+        self.j.clear();
         for i in 0..n {
             let len = self.cand_len[i] as usize;
-            for &j in &self.cand[i * self.cap..i * self.cap + len] {
-                self.slots.push(PairSlot {
-                    i: i as u32,
-                    j,
-                    ..Default::default()
-                });
-            }
-            self.row_start.push(self.slots.len() as u32);
+            let row = &self.cand[i * self.cap..i * self.cap + len];
+            self.j.extend_from_slice(row);
+            self.i.resize(self.j.len(), i as u32);
+            self.row_start.push(self.j.len() as u32);
         }
+        self.clear_history();
         self.merge_carried();
         self.transpose(n);
         self.builds += 1;
@@ -236,31 +321,41 @@ impl PairList {
         }
     }
 
+    /// Zeroed history and outputs for the current pairs (none touching).
+    fn clear_history(&mut self) {
+        let m = self.j.len();
+        for v in [&mut self.xi, &mut self.force, &mut self.lever] {
+            v.clear();
+            v.resize(m, [0.0; 3]);
+        }
+        self.touching.clear();
+        self.touching.resize(m, false);
+        self.roll.clear();
+        if self.rolling {
+            self.roll.resize(m, [0.0; 3]);
+        }
+    }
+
     /// Compact the touching pairs (nonzero history or force), renamed by `rank` (old → new
     /// index) if given. Swapping i and j flips the normal: the force, the tangential history
     /// and the rolling torque change sign, the lever (−n × Ft) does not.
     fn collect_carried(&mut self, rank: Option<&[u32]>) {
         self.carried.clear();
-        for (p, s) in self.slots.iter().enumerate() {
-            let roll = if self.rolling {
-                self.roll[p].torque
-            } else {
-                [0.0; 3]
-            };
-            if !s.touching {
+        for p in 0..self.j.len() {
+            if !self.touching[p] {
                 continue;
             }
             let mut c = Carried {
-                i: s.i,
-                j: s.j,
-                xi: s.xi,
-                roll,
-                force: s.force,
-                lever: s.lever,
+                i: self.i[p],
+                j: self.j[p],
+                xi: self.xi[p],
+                roll: if self.rolling { self.roll[p] } else { [0.0; 3] },
+                force: self.force[p],
+                lever: self.lever[p],
             };
             if let Some(r) = rank {
-                c.i = r[s.i as usize];
-                c.j = r[s.j as usize];
+                c.i = r[c.i as usize];
+                c.j = r[c.j as usize];
                 if c.i > c.j {
                     std::mem::swap(&mut c.i, &mut c.j);
                     c.xi = scale(c.xi, -1.0);
@@ -276,26 +371,23 @@ impl PairList {
         }
     }
 
-    /// Linear merge of the (sorted) carried history into the (sorted) new slots.
+    /// Linear merge of the (sorted) carried history into the (sorted, cleared) new pairs.
     fn merge_carried(&mut self) {
-        self.roll.clear();
-        if self.rolling {
-            self.roll.resize(self.slots.len(), RollSlot::default());
-        }
         let key = |i: u32, j: u32| ((i as u64) << 32) | j as u64;
         let mut c = 0;
-        for (p, s) in self.slots.iter_mut().enumerate() {
-            let k = key(s.i, s.j);
+        for p in 0..self.j.len() {
+            let k = key(self.i[p], self.j[p]);
             while c < self.carried.len() && key(self.carried[c].i, self.carried[c].j) < k {
                 c += 1;
             }
             if c < self.carried.len() && key(self.carried[c].i, self.carried[c].j) == k {
-                s.xi = self.carried[c].xi;
-                s.force = self.carried[c].force;
-                s.lever = self.carried[c].lever;
-                s.touching = true;
+                let h = &self.carried[c];
+                self.xi[p] = h.xi;
+                self.force[p] = h.force;
+                self.lever[p] = h.lever;
+                self.touching[p] = true;
                 if self.rolling {
-                    self.roll[p].torque = self.carried[c].roll;
+                    self.roll[p] = h.roll;
                 }
                 c += 1;
             }
@@ -303,30 +395,78 @@ impl PairList {
         self.carried.clear();
     }
 
-    /// Fill the transposed index from the slots (after a build or a checkpoint load).
-    pub(super) fn transpose(&mut self, n: usize) {
+    /// Mutable views of every pair's arrays, and the per-particle loads beside them.
+    pub fn pairs_mut(&mut self) -> (PairsMut<'_>, &mut ParticleLoads, &[u32]) {
+        let pairs = PairsMut {
+            i: &self.i,
+            j: &self.j,
+            touching: &mut self.touching,
+            xi: &mut self.xi,
+            force: &mut self.force,
+            lever: &mut self.lever,
+            roll: &mut self.roll,
+        };
+        (pairs, &mut self.loads, &self.row_start)
+    }
+
+    /// Pair `p` as a record.
+    pub fn slot(&self, p: usize) -> PairSlot {
+        PairSlot {
+            i: self.i[p],
+            j: self.j[p],
+            xi: self.xi[p],
+            force: self.force[p],
+            lever: self.lever[p],
+            touching: self.touching[p],
+        }
+    }
+
+    /// Replace the pairs by `slots` (sorted by i then j, i < j, members below `n`) and their
+    /// rolling histories (one per slot when `rolling`, else none), rebuilding the row and
+    /// column indices (a checkpoint load).
+    pub(super) fn restore_pairs(&mut self, n: usize, slots: &[PairSlot], roll: &[RollSlot]) {
+        self.i = slots.iter().map(|s| s.i).collect();
+        self.j = slots.iter().map(|s| s.j).collect();
+        self.touching = slots.iter().map(|s| s.touching).collect();
+        self.xi = slots.iter().map(|s| s.xi).collect();
+        self.force = slots.iter().map(|s| s.force).collect();
+        self.lever = slots.iter().map(|s| s.lever).collect();
+        self.roll = roll.iter().map(|r| r.torque).collect();
+        self.row_start.clear();
+        self.row_start.resize(n + 1, 0);
+        for &i in &self.i {
+            self.row_start[i as usize + 1] += 1;
+        }
+        for k in 0..n {
+            self.row_start[k + 1] += self.row_start[k];
+        }
+        self.transpose(n);
+    }
+
+    /// Fill the transposed index from the pairs (after a build or a checkpoint load).
+    fn transpose(&mut self, n: usize) {
         self.col_start.clear();
         self.col_start.resize(n + 1, 0);
-        for s in &self.slots {
-            self.col_start[s.j as usize + 1] += 1;
+        for &j in &self.j {
+            self.col_start[j as usize + 1] += 1;
         }
         for i in 0..n {
             self.col_start[i + 1] += self.col_start[i];
         }
-        self.col_pair.resize(self.slots.len(), 0);
+        self.col_pair.resize(self.j.len(), 0);
         let mut fill: Vec<u32> = self.col_start[..n].to_vec();
-        for (p, s) in self.slots.iter().enumerate() {
-            self.col_pair[fill[s.j as usize] as usize] = p as u32;
-            fill[s.j as usize] += 1;
+        for (p, &j) in self.j.iter().enumerate() {
+            self.col_pair[fill[j as usize] as usize] = p as u32;
+            fill[j as usize] += 1;
         }
     }
 
     /// Number of pairs currently listed.
     pub fn len(&self) -> usize {
-        self.slots.len()
+        self.j.len()
     }
     pub fn is_empty(&self) -> bool {
-        self.slots.is_empty()
+        self.j.is_empty()
     }
 }
 

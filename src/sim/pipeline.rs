@@ -107,7 +107,7 @@ impl Pipeline {
         self.resort_requested = true;
     }
 
-    /// Make sure the slots hold the forces of the current positions.
+    /// Make sure the pair list holds the forces of the current positions.
     pub fn ensure_forces<L: ContactLaw>(
         &mut self,
         law: &L,
@@ -183,13 +183,14 @@ impl Pipeline {
             l.add_loads(&mut self.list.loads);
         }
         if self.contact.max_overlap_ratio > BLOWUP_OVERLAP_RATIO {
-            let s = self.list.slots[self.contact.max_overlap_pair];
+            let p = self.contact.max_overlap_pair;
+            let (i, j) = (self.list.i[p] as usize, self.list.j[p] as usize);
             return Err(SimError::BlowUp {
                 step: w.steps,
-                particle: w.id[s.i as usize] as usize,
+                particle: w.id[i] as usize,
                 what: format!(
                     "overlap {:.3} of the sum of radii with particle {} (> {BLOWUP_OVERLAP_RATIO}): the contact stiffness is too low for the stress, or run.timestep_fraction too large",
-                    self.contact.max_overlap_ratio, w.id[s.j as usize]
+                    self.contact.max_overlap_ratio, w.id[j]
                 ),
             });
         }

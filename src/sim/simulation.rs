@@ -409,13 +409,10 @@ impl Simulation {
         let c = &self.pipe.contact;
         let v = w.cell.volume();
         let n = w.len() as f64;
-        let touching: Vec<(u32, u32)> = self
-            .pipe
-            .list
-            .slots
-            .iter()
-            .filter(|s| s.touching)
-            .map(|s| (s.i, s.j))
+        let list = &self.pipe.list;
+        let touching: Vec<(u32, u32)> = (0..list.len())
+            .filter(|&p| list.touching[p])
+            .map(|p| (list.i[p], list.j[p]))
             .collect();
         let backbone = super::rattlers::backbone(w.len(), &touching);
         let mut sample = Sample {

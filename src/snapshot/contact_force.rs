@@ -13,9 +13,9 @@ use crate::sim::vec3::norm2;
 pub fn contact_force_magnitudes(list: &PairList, n: usize, out: &mut Vec<f64>) {
     out.clear();
     out.resize(n, 0.0);
-    for s in list.slots.iter().filter(|s| s.touching) {
-        let f = norm2(s.force).sqrt();
-        out[s.i as usize] += f;
-        out[s.j as usize] += f;
+    for p in (0..list.len()).filter(|&p| list.touching[p]) {
+        let f = norm2(list.force[p]).sqrt();
+        out[list.i[p] as usize] += f;
+        out[list.j[p] as usize] += f;
     }
 }
