@@ -25,31 +25,19 @@ impl LeesEdwardsCell {
     /// Branch vector r_i − r_j to the nearest image of j, given d = r_i − r_j of the stored
     /// positions (both in the cell). LE first (a y wrap shifts x by δ), then x and z.
     #[inline(always)]
-    pub fn min_image(&self, mut d: V3) -> V3 {
+    pub fn min_image(&self, d: V3) -> V3 {
+        self.images().apply(d)
+    }
+
+    /// The minimum-image rule with the half edges computed once (for pair loops).
+    #[inline(always)]
+    pub fn images(&self) -> MinImage {
         let [lx, ly, lz] = self.l;
-        if d[1] > 0.5 * ly {
-            d[1] -= ly;
-            d[0] -= self.offset;
-        } else if d[1] < -0.5 * ly {
-            d[1] += ly;
-            d[0] += self.offset;
+        MinImage {
+            l: self.l,
+            half: [0.5 * lx, 0.5 * ly, 0.5 * lz],
+            offset: self.offset,
         }
-        // |d[0]| < 2 Lx here. Most pairs are interior: the wrap branches are rarely taken and
-        // so almost free when predicted.
-        if d[0].abs() > 0.5 * lx {
-            while d[0] > 0.5 * lx {
-                d[0] -= lx;
-            }
-            while d[0] < -0.5 * lx {
-                d[0] += lx;
-            }
-        }
-        if d[2] > 0.5 * lz {
-            d[2] -= lz;
-        } else if d[2] < -0.5 * lz {
-            d[2] += lz;
-        }
-        d
     }
 
     /// Bring a position that moved by less than one cell back into [0, L) (LE-aware).
@@ -80,6 +68,50 @@ impl LeesEdwardsCell {
     /// Advance the image offset by the shear displacement of one step.
     pub fn advance_offset(&mut self, shear_rate: f64, dt: f64) {
         self.offset = wrap_coord(self.offset + shear_rate * self.l[1] * dt, self.l[0]);
+    }
+}
+
+/// The minimum-image rule of a cell (`LeesEdwardsCell::images`): its edges, half edges and
+/// LE offset as plain numbers, so that a pair loop keeps them in registers.
+#[derive(Clone, Copy, Debug)]
+pub struct MinImage {
+    l: V3,
+    half: V3,
+    offset: f64,
+}
+
+impl MinImage {
+    /// Branch vector to the nearest image (see `LeesEdwardsCell::min_image`). Most pairs are
+    /// interior: one compare of |d| per axis, the wrap branches rarely taken.
+    #[inline(always)]
+    pub fn apply(&self, mut d: V3) -> V3 {
+        let ([lx, ly, lz], [hx, hy, hz]) = (self.l, self.half);
+        if d[1].abs() > hy {
+            if d[1] > 0.0 {
+                d[1] -= ly;
+                d[0] -= self.offset;
+            } else {
+                d[1] += ly;
+                d[0] += self.offset;
+            }
+        }
+        // |d[0]| < 2 Lx here.
+        if d[0].abs() > hx {
+            while d[0] > hx {
+                d[0] -= lx;
+            }
+            while d[0] < -hx {
+                d[0] += lx;
+            }
+        }
+        if d[2].abs() > hz {
+            if d[2] > 0.0 {
+                d[2] -= lz;
+            } else {
+                d[2] += lz;
+            }
+        }
+        d
     }
 }
 

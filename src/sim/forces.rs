@@ -142,6 +142,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
 ) -> ContactSums {
     let mut sums = ContactSums::default();
     let shear = w.shear_rate;
+    let images = w.cell.images();
     let n_particles = w.len();
     let (pos, radius, vel, vel_pred, omega, inv_mass) = (
         &w.pos[..],
@@ -202,7 +203,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             // (asserted above; one compare per pair against seven indexed loads).
             let at = |v: &[V3], k: usize| unsafe { *v.get_unchecked(k) };
             let at1 = |v: &[f64], k: usize| unsafe { *v.get_unchecked(k) };
-            let l = w.cell.min_image(sub(pos_i, at(pos, j)));
+            let l = images.apply(sub(pos_i, at(pos, j)));
             let r2 = norm2(l);
             let rj = at1(radius, j);
             let rs = ri + rj;
