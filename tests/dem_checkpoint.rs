@@ -1,7 +1,8 @@
 //! Checkpoints in process (issue 8): a shear run stopped at a checkpoint and restored from its
 //! bytes into a new `Simulation` goes on bit for bit like the uninterrupted run (samples and
 //! final state), while re-building the neighbour list on load — the shortcut — does not;
-//! damaged checkpoint bytes are refused; the energy bound stops a run that gains energy.
+//! damaged checkpoint bytes are refused; the energy bound stops a run that gains energy, and
+//! leaves the last good checkpoint and the one before it as they were.
 mod dem_support;
 use dem_support::*;
 use rheocal::sim::blowup::ENERGY_BOUND_FACTOR;
@@ -42,6 +43,7 @@ impl ShearObserver for Observer {
             state: sim.state(),
             samples: self.samples.clone(),
             clock: RunClock::default(),
+            observer: (),
         };
         self.saved = Some(c.encode()?);
         if self.stop {
@@ -91,7 +93,7 @@ fn restored() -> (Simulation, Vec<Sample>) {
     let mut obs = observer(true);
     let stop = sim.continue_shear(STRAIN, SAMPLE_STRAIN, CHECKPOINT_STRAIN, &mut obs);
     assert!(matches!(stop, Err(SimError::Io(_))), "{stop:?}");
-    let c = Checkpoint::decode(&obs.saved.expect("a checkpoint was written")).unwrap();
+    let c = Checkpoint::<()>::decode(&obs.saved.expect("a checkpoint was written")).unwrap();
     assert_eq!(c.samples, obs.samples);
     let mut again = Simulation::with_world(&params(), c.state.world().clone()).unwrap();
     again.restore(c.state).unwrap();
@@ -146,28 +148,48 @@ fn damaged_checkpoint_bytes_are_refused_with_the_reason() {
     sim.continue_shear(0.1, SAMPLE_STRAIN, 0.04, &mut obs)
         .unwrap();
     let good = obs.saved.unwrap();
-    assert!(Checkpoint::decode(&good).is_ok());
+    assert!(Checkpoint::<()>::decode(&good).is_ok());
     let mut flipped = good.clone();
     let mid = flipped.len() / 2;
     flipped[mid] ^= 0x10;
-    assert!(Checkpoint::decode(&flipped)
+    assert!(Checkpoint::<()>::decode(&flipped)
         .unwrap_err()
         .contains("checksum"));
     let truncated = &good[..good.len() - 7];
-    assert!(Checkpoint::decode(truncated)
+    assert!(Checkpoint::<()>::decode(truncated)
         .unwrap_err()
         .contains("truncated"));
     let mut version = good.clone();
     version[8] = 99;
-    assert!(Checkpoint::decode(&version)
+    assert!(Checkpoint::<()>::decode(&version)
         .unwrap_err()
         .contains("format 99"));
-    assert!(Checkpoint::decode(b"RHEOCKPT")
+    assert!(Checkpoint::<()>::decode(b"RHEOCKPT")
         .unwrap_err()
         .contains("magic"));
-    assert!(Checkpoint::decode(&[0u8; 100])
+    assert!(Checkpoint::<()>::decode(&[0u8; 100])
         .unwrap_err()
         .contains("magic"));
+}
+
+/// Every 10th particle (local indices) and a speed along z (no streaming motion) of 0.4
+/// radius per step, just below the runaway check (half a radius): only the energy bound
+/// can stop this.
+fn energy_kick(sim: &Simulation) -> (Vec<usize>, Vec<f64>) {
+    let w = sim.world();
+    let kicked: Vec<usize> = (0..w.len()).step_by(10).collect();
+    let speeds = kicked
+        .iter()
+        .map(|&k| 0.4 * w.radius[k] / sim.timestep())
+        .collect();
+    (kicked, speeds)
+}
+
+fn apply_kick(sim: &mut Simulation, kicked: &[usize], speeds: &[f64]) {
+    let w = sim.world_mut();
+    for (&k, &v) in kicked.iter().zip(speeds) {
+        w.vel[k] = [0.0, 0.0, v];
+    }
 }
 
 #[test]
@@ -175,11 +197,9 @@ fn the_energy_bound_stops_a_run_that_gains_energy_within_one_step() {
     let p = params();
     let mut sim = prepared();
     sim.run_shear(0.05, 0.01, &mut |_| {}).unwrap();
-    let dt = sim.timestep();
-    // Kick every 10th particle along z (no streaming motion) to 0.4 radius per step, just
-    // below the runaway check (half a radius): only the energy bound can stop this.
+    let (kicked, speeds) = energy_kick(&sim);
     let w = sim.world();
-    let kicked: Vec<usize> = (0..w.len()).step_by(10).collect();
+    let dt = sim.timestep();
     let speed = |k: usize| 0.4 * w.radius[k] / dt;
     let energy = |k: usize| 0.5 * speed(k).powi(2) / w.inv_mass[k];
     let injected: f64 = kicked.iter().map(|&k| energy(k)).sum();
@@ -197,12 +217,8 @@ fn the_energy_bound_stops_a_run_that_gains_energy_within_one_step() {
     let v_ref2 = (p.control.shear_rate * w.cell.l[1]).powi(2) + 2.0 * target / p.particles.density;
     let bound = ENERGY_BOUND_FACTOR * 0.5 * total_mass * v_ref2;
     assert!(injected > 5.0 * bound, "the kick must exceed the bound");
-    let speeds: Vec<f64> = kicked.iter().map(|&k| speed(k)).collect();
     let step = sim.world().steps;
-    let w = sim.world_mut();
-    for (&k, &v) in kicked.iter().zip(&speeds) {
-        w.vel[k] = [0.0, 0.0, v];
-    }
+    apply_kick(&mut sim, &kicked, &speeds);
     match sim.run_shear(0.05, 0.01, &mut |_| {}) {
         Err(SimError::BlowUp {
             step: at,
@@ -215,4 +231,71 @@ fn the_energy_bound_stops_a_run_that_gains_energy_within_one_step() {
         }
         other => panic!("expected the energy bound to stop the run, got {other:?}"),
     }
+}
+
+/// Writes every checkpoint to `path` with the engine's atomic save (the one before kept).
+struct FileObserver {
+    path: std::path::PathBuf,
+    samples: Vec<Sample>,
+    written: usize,
+}
+
+impl ShearObserver for FileObserver {
+    fn sample(&mut self, s: &Sample) {
+        self.samples.push(s.clone());
+    }
+    fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
+        self.written += 1;
+        Checkpoint {
+            scene_hash: "test".into(),
+            state: sim.state(),
+            samples: self.samples.clone(),
+            clock: RunClock::default(),
+            observer: (),
+        }
+        .save(&self.path)
+    }
+}
+
+#[test]
+fn a_blow_up_leaves_the_last_good_checkpoint_and_the_one_before_it_in_place() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("dem_checkpoint_blowup");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("checkpoint.bin");
+    let previous = rheocal::sim::checkpoint::previous_path(&path);
+    let mut sim = prepared();
+    let mut obs = FileObserver {
+        path: path.clone(),
+        samples: Vec::new(),
+        written: 0,
+    };
+    // Checkpoints at strains 0.04 and 0.08 of 0.1.
+    sim.continue_shear(0.1, SAMPLE_STRAIN, 0.04, &mut obs)
+        .unwrap();
+    assert_eq!(obs.written, 2);
+    let (newest, before) = (
+        std::fs::read(&path).unwrap(),
+        std::fs::read(&previous).unwrap(),
+    );
+    let strain = |b: &[u8]| {
+        let c = Checkpoint::<()>::decode(b).unwrap();
+        c.samples.last().unwrap().strain
+    };
+    assert!(strain(&before) < strain(&newest));
+
+    let (kicked, speeds) = energy_kick(&sim);
+    apply_kick(&mut sim, &kicked, &speeds);
+    let r = sim.continue_shear(0.3, SAMPLE_STRAIN, 0.04, &mut obs);
+    assert!(matches!(r, Err(SimError::BlowUp { .. })), "{r:?}");
+    assert_eq!(obs.written, 2, "no checkpoint of the blown-up state");
+    assert_eq!(std::fs::read(&path).unwrap(), newest);
+    assert_eq!(std::fs::read(&previous).unwrap(), before);
+    // The kept checkpoint is good: restored, it shears on.
+    let c = Checkpoint::<()>::load(&path, "test").unwrap();
+    let mut again = Simulation::with_world(&params(), c.state.world().clone()).unwrap();
+    again.restore(c.state).unwrap();
+    again
+        .continue_shear(0.14, SAMPLE_STRAIN, f64::INFINITY, &mut observer(false))
+        .unwrap();
 }

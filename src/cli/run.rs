@@ -2,24 +2,28 @@
 //! (the steady rheology with error bars, timings and provenance), `DIR/timeseries.csv`,
 //! `DIR/timeseries.svg` and `DIR/pressure.svg` (the series with the averaged window shaded)
 //! and `DIR/scene.resolved.json` (the parameters actually run, defaults included); every
-//! `run.checkpoint_strain` of shear it replaces `DIR/checkpoint.bin` (see `sim::checkpoint`),
-//! from which `--resume` goes on bit for bit. A wall-shear scene also writes its
-//! coarse-grained profiles and wall figures (`run_walls`). Wall-shear and lubricated scenes
-//! write no checkpoints yet (`sim::checkpoint::unsupported`). A scene with
-//! `output.snapshot_strain` also writes particle snapshots for ParaView (`run_snapshots`).
-//! Progress goes to stderr (`progress`): bars on a terminal, plain lines otherwise.
+//! `run.checkpoint_strain` of shear it replaces `DIR/checkpoint.bin` (see `sim::checkpoint`;
+//! the one before is kept as `DIR/checkpoint.prev.bin`), from which `--resume` goes on bit for
+//! bit — periodic, wall-shear and lubricated scenes alike; a damaged newest checkpoint is
+//! refused with one line and the run resumes from the previous one. A wall-shear scene also
+//! writes its coarse-grained profiles and wall figures (`run_walls`), and its checkpoints
+//! hold the profile snapshots so far. A scene with `output.snapshot_strain` also writes
+//! particle snapshots for ParaView (`run_snapshots`). Progress goes to stderr (`progress`):
+//! bars on a terminal, plain lines otherwise.
 
 use super::progress::{Progress, StrainBar};
 use super::run_snapshots;
+use super::run_walls::WallRecord;
 use super::CliError;
-use rheocal::measure::mixture::small_neighbour_histogram;
 use rheocal::measure::observables::{derive, primitives};
 use rheocal::measure::suspension::suspension_numbers;
 use rheocal::measure::{analyse, pressure_warning, timeseries, Estimate, Grains, Rheology};
 use rheocal::plot::timeseries_plot;
 use rheocal::scene::{self, Scene};
-use rheocal::sim::checkpoint::{self, Checkpoint, RunClock};
+use rheocal::sim::checkpoint::{previous_path, Checkpoint, Refusal, RunClock};
+use rheocal::sim::neighbour::PairList;
 use rheocal::sim::simulation::ShearObserver;
+use rheocal::sim::world::World;
 use rheocal::sim::{Sample, Target};
 use rheocal::sim::{SimError, Simulation};
 use rheocal::snapshot::SnapshotSeries;
@@ -203,12 +207,17 @@ pub fn provenance(scene: &Scene) -> String {
     )
 }
 
+/// A checkpoint of `rheocal run`: the engine state, and a wall-shear run's profile record.
+type RunCheckpoint = Checkpoint<Option<WallRecord>>;
+
 /// The shear phase's observer: collects the samples, shows progress, writes checkpoints and
 /// snapshots.
-struct Recorder {
+pub struct Recorder {
     samples: Vec<Sample>,
     progress: StrainBar,
     snapshots: Option<SnapshotSeries>,
+    /// The first failure to write a snapshot of a wall-shear run (reported after the run).
+    snapshot_error: Option<String>,
     checkpoint: PathBuf,
     scene_hash: String,
     /// The clock before this process's shear phase (prep, and shear before a resume).
@@ -222,6 +231,31 @@ impl Recorder {
             shear_wall_s: self.clock.shear_wall_s + self.shear_start.elapsed().as_secs_f64(),
             ..self.clock
         }
+    }
+
+    /// A sample of a wall-shear run: recorded, and the particle snapshot written if one is due
+    /// (a failure is kept for after the run).
+    pub fn wall_sample(&mut self, s: &Sample, w: &World, list: &PairList) {
+        self.sample(s);
+        if let Some(Err(e)) = self
+            .snapshots
+            .as_mut()
+            .map(|series| series.record(w, list, s.strain, s.time))
+        {
+            self.snapshot_error.get_or_insert(e);
+        }
+    }
+
+    /// Write the checkpoint of `sim` now, with the samples so far and `walls`.
+    pub fn save(&self, sim: &Simulation, walls: Option<WallRecord>) -> Result<(), SimError> {
+        RunCheckpoint {
+            scene_hash: self.scene_hash.clone(),
+            state: sim.state(),
+            samples: self.samples.clone(),
+            clock: self.clock_now(),
+            observer: walls,
+        }
+        .save(&self.checkpoint)
     }
 }
 
@@ -240,48 +274,81 @@ impl ShearObserver for Recorder {
             .map_err(SimError::Io)
     }
     fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
-        Checkpoint {
-            scene_hash: self.scene_hash.clone(),
-            state: sim.state(),
-            samples: self.samples.clone(),
-            clock: self.clock_now(),
-        }
-        .save(&self.checkpoint)
+        self.save(sim, None)
     }
 }
 
-/// A prepared simulation (fresh) or one restored from `OUT/checkpoint.bin` (`resume`), with
-/// the samples and the clock so far.
+/// Where a run starts: the simulation, the samples and clock so far, a wall-shear run's
+/// profile record, and the checkpoint it was restored from.
+struct Start {
+    sim: Simulation,
+    samples: Vec<Sample>,
+    clock: RunClock,
+    walls: Option<WallRecord>,
+    from: Option<PathBuf>,
+}
+
+/// The simulation restored from the checkpoint at `path`.
+fn restore_from(scene: &Scene, path: &Path) -> Result<Start, Refusal> {
+    let c = RunCheckpoint::load(path, &scene.hash)?;
+    let refused = |m: String| Refusal {
+        message: format!("checkpoint {} refused: {m}", path.display()),
+        foreign: false,
+    };
+    let world = c.state.world().clone();
+    let mut sim =
+        Simulation::with_world(scene.params(), world).map_err(|e| refused(e.to_string()))?;
+    sim.restore(c.state).map_err(refused)?;
+    if sim.wall_layout().is_some() && c.observer.is_none() {
+        return Err(refused(
+            "a wall-shear checkpoint without its profile record".into(),
+        ));
+    }
+    Ok(Start {
+        sim,
+        samples: c.samples,
+        clock: c.clock,
+        walls: c.observer,
+        from: Some(path.to_path_buf()),
+    })
+}
+
+/// `--resume`: from `OUT/checkpoint.bin`, or, if that one is damaged, from the previous
+/// checkpoint (saying so on stderr). A checkpoint of another scene is refused outright.
+fn resume(scene: &Scene, out: &Path) -> Result<Start, CliError> {
+    let newest = out.join(CHECKPOINT_FILE);
+    let e = match restore_from(scene, &newest) {
+        Ok(s) => return Ok(s),
+        Err(e) => e,
+    };
+    let previous = previous_path(&newest);
+    if e.foreign || !previous.is_file() {
+        return Err(CliError::bad(format!("--resume: {e}")));
+    }
+    match restore_from(scene, &previous) {
+        Ok(s) => {
+            eprintln!(
+                "warning: --resume: {e}; continuing from the previous checkpoint {}",
+                previous.display()
+            );
+            Ok(s)
+        }
+        Err(e2) => Err(CliError::bad(format!(
+            "--resume: {e}; the previous one is no better: {e2}"
+        ))),
+    }
+}
+
+/// A prepared simulation (fresh) or one restored from a checkpoint in `out` (`resume`).
 fn start(
     scene: &Scene,
     out: &Path,
-    resume: bool,
+    resume_run: bool,
     progress: &Progress,
-) -> Result<(Simulation, Vec<Sample>, RunClock), CliError> {
+) -> Result<Start, CliError> {
     let p = scene.params();
-    if resume {
-        if let Some(what) = checkpoint::unsupported(p) {
-            return Err(CliError::bad(format!(
-                "--resume: {}: {what} write no checkpoints yet; run without --resume",
-                scene.file
-            )));
-        }
-        let c = Checkpoint::load(&out.join(CHECKPOINT_FILE), &scene.hash)
-            .map_err(|m| CliError::bad(format!("--resume: {m}")))?;
-        let mut sim = Simulation::with_world(p, c.state.world().clone()).map_err(sim_error)?;
-        let Checkpoint {
-            state,
-            samples,
-            clock,
-            ..
-        } = c;
-        sim.restore(state).map_err(|m| {
-            CliError::bad(format!(
-                "--resume: checkpoint {} refused: {m}",
-                out.join(CHECKPOINT_FILE).display()
-            ))
-        })?;
-        return Ok((sim, samples, clock));
+    if resume_run {
+        return resume(scene, out);
     }
     let mut sim = Simulation::new(p).map_err(sim_error)?;
     let phase = progress.phase(&match &p.run.load_packing {
@@ -308,7 +375,13 @@ fn start(
         prep_wall_s,
         shear_wall_s: 0.0,
     };
-    Ok((sim, Vec::new(), clock))
+    Ok(Start {
+        sim,
+        samples: Vec::new(),
+        clock,
+        walls: None,
+        from: None,
+    })
 }
 
 /// Run `scene` (or, with `resume`, go on from its checkpoint in `out`), write its outputs
@@ -322,14 +395,22 @@ pub fn run_scene(
     std::fs::create_dir_all(out)
         .map_err(|e| CliError::failed(format!("cannot create {}: {e}", out.display())))?;
     let p = scene.params();
-    let (mut sim, samples, clock) = start(scene, out, resume, progress)?;
-    let resumed_at = resume.then(|| samples.last().map_or(0.0, |s| s.strain));
-    if let Some(strain) = resumed_at {
+    let Start {
+        mut sim,
+        samples,
+        clock,
+        walls: record,
+        from,
+    } = start(scene, out, resume, progress)?;
+    let resumed_at = from
+        .as_ref()
+        .map(|_| samples.last().map_or(0.0, |s| s.strain));
+    if let (Some(strain), Some(from)) = (resumed_at, &from) {
         progress.line(&format!(
             "resuming {} at shear strain {strain:.4} of {} from {}",
             scene.file,
             p.run.strain,
-            out.join(CHECKPOINT_FILE).display()
+            from.display()
         ));
     }
     let snapshots = run_snapshots::open(scene, out, &sim, resumed_at)?;
@@ -345,50 +426,32 @@ pub fn run_scene(
         samples,
         progress: progress.strain(resumed_at.unwrap_or(0.0), p.run.strain),
         snapshots,
+        snapshot_error: None,
         checkpoint: out.join(CHECKPOINT_FILE),
         scene_hash: scene.hash.clone(),
         clock,
         shear_start: Instant::now(),
     };
     let mut walls = None;
-    // A two-species mixture: the small-neighbour distribution around the large species.
-    let pair = super::run_walls::large_and_small(p);
-    let mut neighbours: Vec<(f64, Vec<u64>)> = Vec::new();
-    let mut snapshot_error = None;
+    let checkpoint_strain = scene.resolved.checkpoint_strain;
     let report = match sim.wall_layout() {
         Some(lay) => {
-            let (mut wall_rec, snapshots) = super::run_walls::recorder(scene, &lay, sim.world());
-            let wall_cell = std::cell::RefCell::new(&mut wall_rec);
+            let (mut obs, snapshots) =
+                super::run_walls::observer(scene, &lay, sim.world(), record, &mut rec);
             let r = sim.run_wall_shear(
                 p.run.strain,
                 p.run.sample_strain,
                 snapshots,
-                &mut |w, l| wall_cell.borrow_mut().snapshot(w, l, &lay),
-                &mut |s, w, list| {
-                    rec.sample(s);
-                    if let Some(Err(e)) = rec
-                        .snapshots
-                        .as_mut()
-                        .map(|series| series.record(w, list, s.strain, s.time))
-                    {
-                        snapshot_error.get_or_insert(e);
-                    }
-                    wall_cell.borrow_mut().close_sample(s.strain);
-                    if let Some([large, small]) = pair {
-                        neighbours.push((s.strain, small_neighbour_histogram(w, large, small)));
-                    }
-                },
+                checkpoint_strain,
+                &mut obs,
             );
-            walls = Some((wall_rec, lay));
+            walls = Some((obs.record, lay));
             r
         }
         None => sim.continue_shear(
             p.run.strain,
             p.run.sample_strain,
-            match checkpoint::unsupported(p) {
-                Some(_) => f64::INFINITY,
-                None => scene.resolved.checkpoint_strain,
-            },
+            checkpoint_strain,
             &mut rec,
         ),
     }
@@ -399,12 +462,12 @@ pub fn run_scene(
         )),
         e => sim_error(e),
     })?;
-    // Shear steps of the whole run (a resumed periodic run counts those before the cut; the
-    // wall-shear loop keeps no shear-phase count of its own).
-    if let Some(e) = snapshot_error {
+    if let Some(e) = rec.snapshot_error.take() {
         return Err(CliError::failed(e));
     }
-    let steps = sim.shear_steps().max(report.steps);
+    // Shear steps of the whole run (a resumed run counts those before the cut).
+    let steps = sim.shear_steps();
+    debug_assert!(steps >= report.steps);
     rec.progress.finish();
     let clock = rec.clock_now();
     let samples = rec.samples;
@@ -442,9 +505,10 @@ pub fn run_scene(
     };
     plots(out, scene, &samples, grains, &rheology)?;
     let mut s = summary(scene, &rheology, &figures);
-    if let (Some((wall_rec, lay)), Value::Object(m)) = (&walls, &mut s) {
-        super::run_walls::write_outputs(out, scene, &samples, wall_rec, lay, &rheology, m)?;
-        super::run_walls::write_neighbours(out, scene, &neighbours, rheology.steady_strain, m)?;
+    if let (Some((record, lay)), Value::Object(m)) = (&walls, &mut s) {
+        let steady = rheology.steady_strain;
+        super::run_walls::write_outputs(out, scene, &samples, &record.profiles, lay, &rheology, m)?;
+        super::run_walls::write_neighbours(out, scene, &record.neighbours, steady, m)?;
     }
     write_atomic(&out.join("summary.json"), &format!("{s:#}\n"))?;
     for w in &rheology.warnings {

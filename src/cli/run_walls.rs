@@ -6,12 +6,14 @@
 //! keys `granular_flux`, `wall_velocity`, `wall_shear_stress`, `wall_normal_stress`,
 //! `bottom_normal_stress` and `gap` (each with its `_err`), and the cell's `wall_area`,
 //! `size_xz`, `grain_mass`, `wall_particles` (per wall) and `profile_bin_width`; for a
-//! two-species mixture `DIR/small_neighbours.csv` and `small_neighbours_mean`.
+//! two-species mixture `DIR/small_neighbours.csv` and `small_neighbours_mean`. The record
+//! these come from (`WallRecord`) goes into every checkpoint of the run, so that a resumed
+//! run averages the same snapshots as an uninterrupted one.
 
-use super::run::{put, write_atomic};
+use super::run::{put, write_atomic, Recorder};
 use super::CliError;
 use rheocal::measure::cg_kernel::Kernel;
-use rheocal::measure::mixture::{add_histogram, histogram_mean};
+use rheocal::measure::mixture::{add_histogram, histogram_mean, small_neighbour_histogram};
 use rheocal::measure::profile::ProfileRow;
 use rheocal::measure::wall_profiles::{wall_figures, ProfileRecorder};
 use rheocal::measure::Rheology;
@@ -20,15 +22,77 @@ use rheocal::scene::wall_shear::{
     DEFAULT_BINS_PER_DIAMETER, DEFAULT_PROFILE_WIDTH, DEFAULT_SNAPSHOTS_PER_SAMPLE,
 };
 use rheocal::scene::Scene;
+use rheocal::sim::neighbour::PairList;
+use rheocal::sim::wall_shear::WallShearObserver;
 use rheocal::sim::walls::WallLayout;
 use rheocal::sim::world::World;
-use rheocal::sim::Sample;
+use rheocal::sim::{Sample, SimError, Simulation};
+use serde::{Deserialize, Serialize};
 use serde_json::{json, Map, Value};
 use std::path::Path;
 
+/// What a wall-shear run gathers besides the samples (and checkpoints with them): the profile
+/// snapshots, and for a two-species mixture the small-neighbour histogram of each sample.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct WallRecord {
+    pub profiles: ProfileRecorder,
+    /// (strain, histogram) per sample.
+    pub neighbours: Vec<(f64, Vec<u64>)>,
+}
+
+/// The observer of a wall-shear run: the run's recorder (samples, progress, checkpoints) and
+/// the wall record.
+pub struct WallObserver<'a> {
+    rec: &'a mut Recorder,
+    pub record: WallRecord,
+    lay: WallLayout,
+    /// (large, small) species of a two-species mixture.
+    pair: Option<[u8; 2]>,
+}
+
+impl WallShearObserver for WallObserver<'_> {
+    fn snapshot(&mut self, w: &World, list: &PairList) {
+        self.record.profiles.snapshot(w, list, &self.lay);
+    }
+    fn sample(&mut self, s: &Sample, w: &World, list: &PairList) {
+        self.rec.wall_sample(s, w, list);
+        self.record.profiles.close_sample(s.strain);
+        if let Some([large, small]) = self.pair {
+            let h = small_neighbour_histogram(w, large, small);
+            self.record.neighbours.push((s.strain, h));
+        }
+    }
+    fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
+        self.rec.save(sim, Some(self.record.clone()))
+    }
+}
+
+/// The observer of a wall-shear run going on from `resumed` (a checkpoint's record) or
+/// starting afresh, and the profile snapshots per sample.
+pub fn observer<'a>(
+    scene: &Scene,
+    lay: &WallLayout,
+    w: &World,
+    resumed: Option<WallRecord>,
+    rec: &'a mut Recorder,
+) -> (WallObserver<'a>, u64) {
+    let (fresh, snapshots) = recorder(scene, lay, w);
+    let record = resumed.unwrap_or(WallRecord {
+        profiles: fresh,
+        neighbours: Vec::new(),
+    });
+    let obs = WallObserver {
+        rec,
+        record,
+        lay: *lay,
+        pair: large_and_small(scene.params()),
+    };
+    (obs, snapshots)
+}
+
 /// The recorder of a wall-shear run: the scene's `[profiles]`, or a Gaussian of one mean
 /// diameter on bins of half a diameter (the flux and wall figures need a profile either way).
-pub fn recorder(scene: &Scene, lay: &WallLayout, w: &World) -> (ProfileRecorder, u64) {
+fn recorder(scene: &Scene, lay: &WallLayout, w: &World) -> (ProfileRecorder, u64) {
     let d = scene.params().particles.diameter;
     let (kernel, bin, snapshots) = match &scene.resolved.profiles {
         Some(s) => (s.kernel, s.bin_width, s.snapshots_per_sample),
@@ -165,7 +229,7 @@ pub fn write_outputs(
 }
 
 /// The (large, small) species of a two-species mixture, by diameter.
-pub fn large_and_small(p: &rheocal::sim::SimParams) -> Option<[u8; 2]> {
+fn large_and_small(p: &rheocal::sim::SimParams) -> Option<[u8; 2]> {
     match p.particles.species.as_slice() {
         [a, b] if a.diameter >= b.diameter => Some([0, 1]),
         [_, _] => Some([1, 0]),

@@ -21,7 +21,7 @@ pub const FLAT_SEGMENT_RATIO: f64 = 1e-6;
 
 /// The bins of a profile: `bins` equal bins over [lo, hi), m; `periodic` = y wraps with
 /// period hi − lo.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ProfileGrid {
     pub lo: f64,
     pub hi: f64,
@@ -39,7 +39,7 @@ impl ProfileGrid {
 }
 
 /// Bin-averaged densities (per unit volume: divided by the cell's x–z area).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Profile {
     pub grid: ProfileGrid,
     /// Mass density ρ, kg/m³.

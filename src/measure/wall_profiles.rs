@@ -18,7 +18,9 @@ use crate::sim::Sample;
 /// wall diameters (a wall under a load rises a little as the flow dilates).
 pub const GRID_HEADROOM_WALLS: f64 = 1.0;
 
-/// Profile snapshots of a wall-shear run, one per sample.
+/// Profile snapshots of a wall-shear run, one per sample (serialisable: a checkpoint of a
+/// wall-shear run holds it, so that a resumed run averages the same snapshots).
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct ProfileRecorder {
     kernel: Kernel,
     grid: ProfileGrid,

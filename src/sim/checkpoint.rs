@@ -9,36 +9,51 @@
 //! written by global particle id and mapped back on load, the number of list builds (the
 //! re-sort cadence), the kernel's per-particle force and torque totals, and the pipeline's bookkeeping: the displacement since the last build
 //! and the strain since (when the next rebuild happens), the contact and kinetic sums of the
-//! last step and the barostat's smoothed stiffness (the stress controller's state). Nothing
+//! last step and the barostat's smoothed stiffness (the stress controller's state). A
+//! wall-shear cell adds its layout (wall particle count, top-wall mass, area) and its
+//! shear-phase state (`wall_shear::WallRun`: the gap at the start of shear and the planned
+//! wall speed); the wall particles, their kinds and the top wall's position and velocity are
+//! in the world. A suspension adds its lubrication stage: the second pair list with every
+//! slot (the Maxwell force vector in `xi`, the last force, lever and rolling torque), by
+//! global ids like the contact list, its build count, its per-particle loads and the sums of
+//! its last evaluation (the barostat reads them at the next step). Nothing
 //! is rebuilt or recomputed on load: a rebuild would reset the skin bookkeeping and move the
 //! next re-sort, which reorders the force sums. The random generator is used only to insert
 //! the particles before preparation, so a shear run has no random state to save. The caller
-//! adds the samples taken so far and its own clock, and the scene hash.
+//! adds the samples taken so far, its own clock, the scene hash and whatever else its
+//! observer gathered (`Checkpoint::observer`: the CLI's profile snapshots of a wall-shear
+//! run).
 //!
 //! **File.** `magic (8 bytes) | format (u32 LE) | payload length (u64 LE) | SHA-256 of the
 //! payload (32 bytes) | payload (bincode, fixed-width little-endian integers, f64 bit for
 //! bit)`. It is written to a temporary file in the same folder, flushed to disk and renamed
 //! over the old one (then the folder is synced), so a crash leaves either the old or the new
-//! checkpoint, never half of one. A file with another magic, format or length, or whose
-//! checksum fails, is refused with one line, and left as it is.
+//! checkpoint, never half of one. The old one, if its checksum holds, is first renamed to
+//! `previous_path` (`checkpoint.prev.bin`): a newest checkpoint damaged later (disk, copy,
+//! hand) still leaves a good one to resume from. A file with another magic, format or
+//! length, or whose checksum fails, is refused with one line, and left as it is.
 
 use super::forces::ContactSums;
 use super::integrate::KineticSums;
-use super::neighbour::{PairSlot, RollSlot};
-use super::params::{CellKind, SimParams};
+use super::lubrication_stage::LubricationTotals;
+use super::neighbour::{PairList, PairSlot, RollSlot};
+use super::params::CellKind;
 use super::simulation::{Sample, SimError, Simulation};
 use super::vec3::V3;
+use super::wall_shear::WallRun;
+use super::walls::WallLayout;
 use super::world::World;
 use bincode::Options;
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// First bytes of every checkpoint file.
 pub const CHECKPOINT_MAGIC: &[u8; 8] = b"RHEOCKPT";
 /// The payload layout version; bump it whenever a saved struct changes.
-pub const CHECKPOINT_FORMAT: u32 = 1;
+pub const CHECKPOINT_FORMAT: u32 = 2;
 /// Header bytes: magic, format, payload length, SHA-256.
 const HEADER_LEN: usize = 8 + 4 + 8 + 32;
 
@@ -69,6 +84,23 @@ pub struct SimState {
     solid_volume: f64,
     resort_requested: bool,
     smoothed_stiffness: f64,
+    /// A wall-shear cell's layout and shear-phase state.
+    walls: Option<WallLayout>,
+    wall_run: Option<WallRun>,
+    /// A suspension's lubrication stage.
+    lub: Option<LubricationState>,
+}
+
+/// The lubrication stage between two steps (see the module doc).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct LubricationState {
+    /// Pair slots with `i`, `j` holding global particle ids.
+    slots: Vec<PairSlot>,
+    roll: Vec<RollSlot>,
+    builds: u64,
+    load_force: Vec<V3>,
+    load_torque: Vec<V3>,
+    totals: LubricationTotals,
 }
 
 /// What the run cost before the checkpoint (reported in the summary of a resumed run).
@@ -79,28 +111,37 @@ pub struct RunClock {
     pub shear_wall_s: f64,
 }
 
-/// One checkpoint file's content.
+/// One checkpoint file's content; `X` is what the caller's observer gathered besides the
+/// samples (`()` for none).
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Checkpoint {
+pub struct Checkpoint<X = ()> {
     /// The scene the state belongs to (a resume of another scene is refused).
     pub scene_hash: String,
     pub state: SimState,
     /// The samples of the shear phase so far (the time series).
     pub samples: Vec<Sample>,
     pub clock: RunClock,
+    pub observer: X,
 }
 
-/// Why runs of `p` write no checkpoints yet, if they do not: the wall-shear cell and the
-/// lubrication stage keep state of their own (the wall sums; the lubrication pair list with
-/// its Maxwell forces) that `SimState` does not hold, so a resume would not be exact.
-pub fn unsupported(p: &SimParams) -> Option<&'static str> {
-    if matches!(p.cell.kind, CellKind::WallShear(_)) {
-        return Some("wall-shear cells");
+/// Why a checkpoint file was refused, in one line; `foreign` = it is a sound checkpoint of
+/// another scene (the previous one would be too: no fallback).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refusal {
+    pub message: String,
+    pub foreign: bool,
+}
+
+impl std::fmt::Display for Refusal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
     }
-    if p.suspension.is_some() {
-        return Some("lubricated suspensions");
-    }
-    None
+}
+
+/// Where the checkpoint before the one at `path` is kept: `checkpoint.bin` →
+/// `checkpoint.prev.bin`.
+pub fn previous_path(path: &Path) -> PathBuf {
+    path.with_extension("prev.bin")
 }
 
 fn codec() -> impl Options {
@@ -121,17 +162,15 @@ impl Simulation {
     pub fn state(&self) -> SimState {
         let w = &self.world;
         let pipe = &self.pipe;
-        let list = &pipe.list;
-        let slots = (0..list.len())
-            .map(|p| {
-                let s = list.slot(p);
-                PairSlot {
-                    i: w.id[s.i as usize],
-                    j: w.id[s.j as usize],
-                    ..s
-                }
-            })
-            .collect();
+        let slots = by_ids(&pipe.list, w);
+        let lub = pipe.lub.as_ref().map(|l| LubricationState {
+            slots: by_ids(&l.list, w),
+            roll: rolls(&l.list),
+            builds: l.list.builds,
+            load_force: l.list.loads.force.clone(),
+            load_torque: l.list.loads.torque.clone(),
+            totals: l.totals,
+        });
         SimState {
             world: w.clone(),
             vel_pred: w.vel_pred.clone(),
@@ -141,7 +180,7 @@ impl Simulation {
             shear_strain: self.shear_strain,
             shear_steps: self.shear_steps,
             slots,
-            roll: list.roll.iter().map(|&torque| RollSlot { torque }).collect(),
+            roll: rolls(&pipe.list),
             builds: pipe.list.builds,
             load_force: pipe.list.loads.force.clone(),
             load_torque: pipe.list.loads.torque.clone(),
@@ -154,6 +193,9 @@ impl Simulation {
             solid_volume: pipe.solid_volume,
             resort_requested: pipe.resort_requested,
             smoothed_stiffness: pipe.smoothed_stiffness,
+            walls: self.walls,
+            wall_run: self.wall_run,
+            lub,
         }
     }
 
@@ -179,9 +221,13 @@ impl Simulation {
                 "per-particle arrays of unequal length ({n} positions)"
             ));
         }
-        if n != self.params.particles.count {
+        if !(w.kind.is_empty() || w.kind.len() == n) {
+            return Err(format!("{} particle kinds for {n} positions", w.kind.len()));
+        }
+        let grains = (0..n).filter(|&k| w.is_grain(k)).count();
+        if grains != self.params.particles.count {
             return Err(format!(
-                "{n} particles, but the scene has particles.count = {}",
+                "{grains} grains, but the scene has particles.count = {}",
                 self.params.particles.count
             ));
         }
@@ -193,34 +239,37 @@ impl Simulation {
                 _ => return Err(format!("particle id {id} is out of range or repeated")),
             }
         }
-        let mut slots = s.slots;
-        for p in slots.iter_mut() {
-            let (i, j) = (local.get(p.i as usize), local.get(p.j as usize));
-            match (i, j) {
-                (Some(&i), Some(&j)) => (p.i, p.j) = (i, j),
-                _ => return Err(format!("pair ({}, {}) names a missing particle", p.i, p.j)),
+        if s.lub.is_some() != self.pipe.lub.is_some() {
+            return Err(format!(
+                "lubrication stage {} in the checkpoint, {} in the scene",
+                if s.lub.is_some() { "present" } else { "absent" },
+                if self.pipe.lub.is_some() {
+                    "present"
+                } else {
+                    "absent"
+                }
+            ));
+        }
+        if s.walls.is_some() != matches!(self.params.cell.kind, CellKind::WallShear(_)) {
+            return Err("walls in the checkpoint's cell or in the scene's, not in both".into());
+        }
+        install(&mut self.pipe.list, s.slots, s.roll, s.builds, &local)
+            .map_err(|m| format!("contact list: {m}"))?;
+        let loads = &mut self.pipe.list.loads;
+        loads.force = s.load_force;
+        loads.torque = s.load_torque;
+        if let (Some(ls), Some(stage)) = (s.lub, self.pipe.lub.as_mut()) {
+            if [ls.load_force.len(), ls.load_torque.len()] != [n, n] {
+                return Err("lubrication loads of another particle count".into());
             }
+            install(&mut stage.list, ls.slots, ls.roll, ls.builds, &local)
+                .map_err(|m| format!("lubrication list: {m}"))?;
+            stage.list.loads.force = ls.load_force;
+            stage.list.loads.torque = ls.load_torque;
+            stage.totals = ls.totals;
         }
-        let sorted = slots
-            .windows(2)
-            .all(|q| (q[0].i, q[0].j) < (q[1].i, q[1].j));
-        if !sorted || slots.iter().any(|p| p.i >= p.j) {
-            return Err("the pair list is not in the engine's (i < j, sorted) order".into());
-        }
-        if s.roll.len()
-            != if self.pipe.list.rolling {
-                slots.len()
-            } else {
-                0
-            }
-        {
-            return Err("rolling histories do not match the pairs".into());
-        }
-        let list = &mut self.pipe.list;
-        list.restore_pairs(n, &slots, &s.roll);
-        list.builds = s.builds;
-        list.loads.force = s.load_force;
-        list.loads.torque = s.load_torque;
+        self.walls = s.walls;
+        self.wall_run = s.wall_run;
         let pipe = &mut self.pipe;
         pipe.disp = s.disp;
         pipe.contact = s.contact;
@@ -242,7 +291,83 @@ impl Simulation {
     }
 }
 
-impl Checkpoint {
+/// The slots of `list` with their pairs named by global particle ids.
+fn by_ids(list: &PairList, w: &World) -> Vec<PairSlot> {
+    (0..list.len())
+        .map(|p| {
+            let s = list.slot(p);
+            PairSlot {
+                i: w.id[s.i as usize],
+                j: w.id[s.j as usize],
+                ..s
+            }
+        })
+        .collect()
+}
+
+/// The rolling histories of `list` as the checkpoint's records.
+fn rolls(list: &PairList) -> Vec<RollSlot> {
+    list.roll.iter().map(|&torque| RollSlot { torque }).collect()
+}
+
+/// Fill `list` with saved slots (pairs by global ids, mapped through `local`) and their
+/// rolling histories, and rebuild its row and column indexes; the saved pairs must be in the
+/// engine's order.
+fn install(
+    list: &mut PairList,
+    mut slots: Vec<PairSlot>,
+    roll: Vec<RollSlot>,
+    builds: u64,
+    local: &[u32],
+) -> Result<(), String> {
+    let n = local.len();
+    for p in slots.iter_mut() {
+        let (i, j) = (local.get(p.i as usize), local.get(p.j as usize));
+        match (i, j) {
+            (Some(&i), Some(&j)) => (p.i, p.j) = (i, j),
+            _ => return Err(format!("pair ({}, {}) names a missing particle", p.i, p.j)),
+        }
+    }
+    let sorted = slots
+        .windows(2)
+        .all(|q| (q[0].i, q[0].j) < (q[1].i, q[1].j));
+    if !sorted || slots.iter().any(|p| p.i >= p.j) {
+        return Err("the pair list is not in the engine's (i < j, sorted) order".into());
+    }
+    if roll.len() != if list.rolling { slots.len() } else { 0 } {
+        return Err("rolling histories do not match the pairs".into());
+    }
+    list.restore_pairs(n, &slots, &roll);
+    list.builds = builds;
+    Ok(())
+}
+
+/// The payload of checkpoint bytes whose header and checksum hold.
+fn checked_payload(bytes: &[u8]) -> Result<&[u8], String> {
+    if bytes.len() < HEADER_LEN || &bytes[..8] != CHECKPOINT_MAGIC {
+        return Err("not a rheocal checkpoint (bad magic or shorter than its header)".into());
+    }
+    let format = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+    if format != CHECKPOINT_FORMAT {
+        return Err(format!(
+            "checkpoint format {format}, this rheocal reads format {CHECKPOINT_FORMAT}"
+        ));
+    }
+    let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
+    let payload = &bytes[HEADER_LEN..];
+    if payload.len() as u64 != len {
+        return Err(format!(
+            "truncated or padded: {} payload bytes, the header says {len}",
+            payload.len()
+        ));
+    }
+    if Sha256::digest(payload).as_slice() != &bytes[20..HEADER_LEN] {
+        return Err("checksum mismatch (the file is corrupted)".into());
+    }
+    Ok(payload)
+}
+
+impl<X: Serialize + DeserializeOwned> Checkpoint<X> {
     /// The file's bytes: header and payload.
     pub fn encode(&self) -> Result<Vec<u8>, SimError> {
         let payload = codec()
@@ -258,34 +383,16 @@ impl Checkpoint {
     }
 
     /// Check the header and checksum and decode (the error says what is wrong, without the file name).
-    pub fn decode(bytes: &[u8]) -> Result<Checkpoint, String> {
-        if bytes.len() < HEADER_LEN || &bytes[..8] != CHECKPOINT_MAGIC {
-            return Err("not a rheocal checkpoint (bad magic or shorter than its header)".into());
-        }
-        let format = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
-        if format != CHECKPOINT_FORMAT {
-            return Err(format!(
-                "checkpoint format {format}, this rheocal reads format {CHECKPOINT_FORMAT}"
-            ));
-        }
-        let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
-        let payload = &bytes[HEADER_LEN..];
-        if payload.len() as u64 != len {
-            return Err(format!(
-                "truncated or padded: {} payload bytes, the header says {len}",
-                payload.len()
-            ));
-        }
-        if Sha256::digest(payload).as_slice() != &bytes[20..HEADER_LEN] {
-            return Err("checksum mismatch (the file is corrupted)".into());
-        }
+    pub fn decode(bytes: &[u8]) -> Result<Checkpoint<X>, String> {
+        let payload = checked_payload(bytes)?;
         codec()
-            .with_limit(len)
+            .with_limit(payload.len() as u64)
             .deserialize(payload)
             .map_err(|e| format!("payload does not decode: {e}"))
     }
 
-    /// Write atomically: temporary file, flush to disk, rename over `path`, sync the folder.
+    /// Write atomically: temporary file, flush to disk, keep the checkpoint at `path` (if its
+    /// checksum holds) as `previous_path`, rename the new one over `path`, sync the folder.
     pub fn save(&self, path: &Path) -> Result<(), SimError> {
         let bytes = self.encode()?;
         let io = |e: std::io::Error| {
@@ -296,6 +403,10 @@ impl Checkpoint {
         f.write_all(&bytes).map_err(io)?;
         f.sync_all().map_err(io)?;
         drop(f);
+        // A damaged current checkpoint is not kept: the previous one stays the last good one.
+        if std::fs::read(path).is_ok_and(|b| checked_payload(&b).is_ok()) {
+            std::fs::rename(path, previous_path(path)).map_err(io)?;
+        }
         std::fs::rename(&tmp, path).map_err(io)?;
         if let Some(dir) = path.parent().and_then(|d| std::fs::File::open(d).ok()) {
             // Makes the rename durable on Linux; folders cannot be synced everywhere.
@@ -305,17 +416,24 @@ impl Checkpoint {
     }
 
     /// Read and check `path`; refuse a checkpoint of another scene. One-line errors.
-    pub fn load(path: &Path, scene_hash: &str) -> Result<Checkpoint, String> {
+    pub fn load(path: &Path, scene_hash: &str) -> Result<Checkpoint<X>, Refusal> {
+        let damaged = |message| Refusal {
+            message,
+            foreign: false,
+        };
         let bytes = std::fs::read(path)
-            .map_err(|e| format!("cannot read checkpoint {}: {e}", path.display()))?;
+            .map_err(|e| damaged(format!("cannot read checkpoint {}: {e}", path.display())))?;
         let c = Checkpoint::decode(&bytes)
-            .map_err(|e| format!("checkpoint {} refused: {e}", path.display()))?;
+            .map_err(|e| damaged(format!("checkpoint {} refused: {e}", path.display())))?;
         if c.scene_hash != scene_hash {
-            return Err(format!(
-                "checkpoint {} belongs to scene {}, not to this scene {scene_hash}",
-                path.display(),
-                c.scene_hash
-            ));
+            return Err(Refusal {
+                message: format!(
+                    "checkpoint {} belongs to scene {}, not to this scene {scene_hash}",
+                    path.display(),
+                    c.scene_hash
+                ),
+                foreign: true,
+            });
         }
         Ok(c)
     }

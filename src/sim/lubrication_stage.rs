@@ -35,7 +35,7 @@ use super::world::World;
 use rayon::prelude::*;
 
 /// Lubrication sums of one chunk of pairs (and, reduced, of the whole list).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LubricationTotals {
     /// Σ f ⊗ l of the normal and the shear lubrication forces, N·m (compression positive).
     pub split: LubricationSums,

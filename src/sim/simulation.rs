@@ -167,6 +167,8 @@ pub struct Simulation {
     pub(super) walls: Option<WallLayout>,
     /// Steps taken in the shear phase so far (a resumed run continues the count).
     pub(super) shear_steps: u64,
+    /// A wall-shear cell's shear-phase state (set when its shear starts; checkpointed).
+    pub(super) wall_run: Option<super::wall_shear::WallRun>,
     /// The energy bound checked after every step of the shear phase (see `blowup`).
     guard: Option<EnergyGuard>,
 }
@@ -230,6 +232,7 @@ impl Simulation {
             shear_strain: 0.0,
             walls: None,
             shear_steps: 0,
+            wall_run: None,
             guard: None,
         };
         sim.reset_lubrication()?;

@@ -185,23 +185,49 @@ fn sample_walls(
     Ok(s)
 }
 
+/// What the shear phase of a wall-shear cell reports: profile snapshots, samples, and a
+/// checkpoint now and then.
+pub trait WallShearObserver {
+    /// The state between two steps of a sample interval (several per sample).
+    fn snapshot(&mut self, w: &World, list: &PairList);
+    /// A sample of the cell, with the world and the pair list at that moment.
+    fn sample(&mut self, s: &Sample, w: &World, list: &PairList);
+    /// The simulation at a checkpoint (right after a sample).
+    fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError>;
+}
+
+/// The shear-phase state of a wall-shear run that is not in the world: the gap at the start
+/// of shear (the strain's unit) and the planned wall speed of the next sample interval
+/// (set from the last interval's wall velocity under a force drive). Checkpointed.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct WallRun {
+    /// Gap between the inner wall surfaces when shear started, m.
+    pub gap0: f64,
+    /// Planned top-wall speed of the next interval, m/s.
+    pub speed: f64,
+}
+
 impl Simulation {
     /// The wall layout of a wall-shear cell (`None` for the periodic cell).
     pub fn wall_layout(&self) -> Option<WallLayout> {
         self.walls
     }
 
-    /// Shear a wall-shear cell for `strain` (top-wall displacement / initial gap), calling
-    /// `on_snapshot` with the world and the pair list `snapshots` times per sample interval
-    /// (evenly spaced, the last at the sample; the hook the coarse-grained profiles hang on)
-    /// and `on_sample` with the sample, the world and the pair list every ~`sample_strain`.
+    /// Shear a wall-shear cell until the shear phase has lasted `strain` in all (top-wall
+    /// displacement / gap at the start of shear; counted from that start, so a simulation
+    /// restored from a checkpoint goes on where it stopped), calling the observer's
+    /// `snapshot` `snapshots` times per sample interval (evenly spaced, the last at the
+    /// sample; the hook the coarse-grained profiles hang on), `sample` every ~`sample_strain`,
+    /// and `checkpoint` right after the sample that crosses each multiple of
+    /// `checkpoint_strain` (none at the very end). Interval lengths follow from the saved
+    /// shear-phase state alone, so an interrupted and resumed run samples on the same steps.
     pub fn run_wall_shear(
         &mut self,
         strain: f64,
         sample_strain: f64,
         snapshots: u64,
-        on_snapshot: &mut dyn FnMut(&World, &PairList),
-        on_sample: &mut dyn FnMut(&Sample, &World, &PairList),
+        checkpoint_strain: f64,
+        observer: &mut dyn WallShearObserver,
     ) -> Result<ShearReport, SimError> {
         let (wp, lay) = wall_setup(self)?;
         if !(strain >= 0.0 && sample_strain > 0.0) {
@@ -216,9 +242,12 @@ impl Simulation {
             normal: normal_control(wp.load, rho),
             layout: lay,
         };
-        let gap0 = gap(&self.world, &lay);
+        let gap0 = match self.wall_run {
+            Some(r) => r.gap0,
+            None => gap(&self.world, &lay),
+        };
         let start = Instant::now();
-        let first = self.world.steps;
+        let first = self.shear_steps;
         // Planned wall speed of an interval: the imposed one, or the last measured one.
         let floor = match wp.drive {
             WallDrive::Velocity(u) => u.abs(),
@@ -233,9 +262,9 @@ impl Simulation {
             )));
         }
         let time_limit = strain * gap0 / floor;
-        let mut speed = floor;
+        let mut run = *self.wall_run.get_or_insert(WallRun { gap0, speed: floor });
         while self.shear_strain < strain && self.shear_time < time_limit {
-            let interval = (sample_strain * gap0 / speed).min(time_limit - self.shear_time);
+            let interval = (sample_strain * gap0 / run.speed).min(time_limit - self.shear_time);
             let steps = ((interval / self.dt).round() as u64).max(1);
             let parts = snapshots.clamp(1, steps);
             self.pipe.wall_sums = WallSums::default();
@@ -244,20 +273,29 @@ impl Simulation {
                     steps * (k + 1) / parts - steps * k / parts,
                     Control::Walls(ctl),
                 )?;
-                on_snapshot(&self.world, &self.pipe.list);
+                observer.snapshot(&self.world, &self.pipe.list);
             }
+            self.shear_steps += steps;
             let sums = self.pipe.wall_sums;
+            let before = self.shear_strain;
             self.shear_time += sums.time;
             self.shear_strain += sums.top_displacement[0] / gap0;
             let s = sample_walls(self, &lay, &sums)?;
-            speed = s.wall_velocity.abs().max(floor);
+            run.speed = s.wall_velocity.abs().max(floor);
             if let WallDrive::Velocity(u) = wp.drive {
-                speed = u.abs();
+                run.speed = u.abs();
             }
-            on_sample(&s, &self.world, &self.pipe.list);
+            self.wall_run = Some(run);
+            observer.sample(&s, &self.world, &self.pipe.list);
+            let crossed = (self.shear_strain / checkpoint_strain).floor()
+                > (before / checkpoint_strain).floor();
+            let more = self.shear_strain < strain && self.shear_time < time_limit;
+            if crossed && more {
+                observer.checkpoint(self)?;
+            }
         }
         Ok(ShearReport {
-            steps: self.world.steps - first,
+            steps: self.shear_steps - first,
             wall_s: start.elapsed().as_secs_f64(),
         })
     }

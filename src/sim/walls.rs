@@ -37,7 +37,7 @@ pub const WALL_BAND_DIAMETERS: f64 = 4.0;
 pub const MIN_HALF_CELL_MARGIN_DIAMETERS: f64 = 1.0;
 
 /// Where the walls are.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WallLayout {
     /// Centre plane of the bottom wall, m.
     pub bottom_y: f64,

@@ -76,7 +76,7 @@ impl LubricatedNormal {
 
 /// Σ f ⊗ l of the lubrication forces, split as seed 000 eq. 13 (compression positive, like
 /// `forces::ContactSums::fl`): divide by the cell volume for the stress parts.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LubricationSums {
     pub normal_fl: [[f64; 3]; 3],
     pub shear_fl: [[f64; 3]; 3],
