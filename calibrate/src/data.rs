@@ -8,7 +8,7 @@ use std::path::Path;
 
 /// Record columns that hold quantities which cannot be negative (dimensionless numbers,
 /// friction coefficients, packing fractions, viscosities, pressures, error bars).
-const NON_NEGATIVE: &[&str] = &[
+pub const NON_NEGATIVE: &[&str] = &[
     "I",
     "Iv",
     "mu",
@@ -31,6 +31,12 @@ impl fmt::Display for DataError {
 }
 
 impl std::error::Error for DataError {}
+
+/// `text` for a one-line message: control characters (a quoted cell may hold a line break)
+/// escaped as in Rust source.
+fn shown(text: &str) -> String {
+    text.escape_debug().to_string()
+}
 
 /// One cell as read: a number (possibly NaN or infinite), empty, or text.
 #[derive(Debug, Clone, PartialEq)]
@@ -138,20 +144,28 @@ impl Records {
     /// columns of [`NON_NEGATIVE`] and for error bars (`*_err`).
     pub fn column(&self, name: &str) -> Result<Vec<f64>, DataError> {
         let j = self.names.iter().position(|n| n == name).ok_or_else(|| {
+            let names: Vec<String> = self.names.iter().map(|n| shown(n)).collect();
             DataError(format!(
-                "{}: no column '{name}' (columns: {})",
+                "{}: no column '{}' (columns: {})",
                 self.source,
-                self.names.join(", ")
+                shown(name),
+                names.join(", ")
             ))
         })?;
         let non_negative = NON_NEGATIVE.contains(&name) || name.ends_with("_err");
         let mut out = Vec::with_capacity(self.rows.len());
         for (i, row) in self.rows.iter().enumerate() {
             // Rows are numbered from 1 after the header; the message is built only on error.
-            let at = || format!("{}: row {}, column '{name}'", self.source, i + 1);
+            let at = || format!("{}: row {}, column '{}'", self.source, i + 1, shown(name));
             let v = match row.get(j).unwrap_or(&Cell::Missing) {
                 Cell::Missing => return Err(DataError(format!("{}: missing value", at()))),
-                Cell::Text(t) => return Err(DataError(format!("{}: '{t}' is not a number", at()))),
+                Cell::Text(t) => {
+                    return Err(DataError(format!(
+                        "{}: '{}' is not a number",
+                        at(),
+                        shown(t)
+                    )))
+                }
                 Cell::Num(v) => *v,
             };
             if !v.is_finite() {
