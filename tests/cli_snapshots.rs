@@ -100,7 +100,9 @@ fn a_periodic_run_writes_its_snapshots_and_a_resumed_run_writes_the_same_ones() 
 
     // The snapshot at 0.6 and the last checkpoint hold the same particles.
     let hash = summary(&whole)["scene_hash"].as_str().unwrap().to_string();
-    let ck = Checkpoint::load(&whole.join("checkpoint.bin"), &hash).unwrap();
+    // The CLI's checkpoints carry Option<WallRecord>; a periodic run's is None, which
+    // decodes as Option<()>.
+    let ck = Checkpoint::<Option<()>>::load(&whole.join("checkpoint.bin"), &hash).unwrap();
     let w = ck.state.world();
     let at = read_vtu(&snaps.join(&entries[3].1));
     assert_eq!(at.field["strain"][0], ck.samples.last().unwrap().strain);
