@@ -31,6 +31,7 @@ fn contact(cohesion: CohesionModel) -> ContactParams {
             model: cohesion,
             pairs: None,
         }),
+        species: None,
     }
 }
 

@@ -86,6 +86,24 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         "  estimated wall time  {:.3e} s at a nominal {:.1e} particle-steps/s",
         p.estimated_wall_s, p.nominal_particle_steps_per_s
     );
+    if let Some(rows) = &p.pairs {
+        let unit = if p.model == "linear" { "kn N/m" } else { "E* Pa" };
+        println!("pair table:");
+        println!(
+            "  {:<24} {:>9} {:>9} {:>11} {:>9}",
+            "species", "friction", "rolling", unit, "cohesion"
+        );
+        for r in rows {
+            println!(
+                "  {:<24} {:>9.4} {:>9.4} {:>11.4e} {:>9}",
+                format!("{}–{}", r.species[0], r.species[1]),
+                r.friction,
+                r.rolling_friction,
+                r.stiffness,
+                if r.cohesive { "yes" } else { "no" }
+            );
+        }
+    }
     println!("physics:");
     for l in &p.physics {
         println!("  - {l}");

@@ -66,6 +66,7 @@ mod tests {
                     model: cohesion,
                     pairs: None,
                 }),
+                species: None,
             },
             cell: CellParams {
                 kind: CellKind::PeriodicShear,

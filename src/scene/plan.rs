@@ -65,6 +65,9 @@ pub struct Plan {
     /// One line per physical ingredient and regime.
     pub physics: Vec<String>,
     pub warnings: Vec<String>,
+    /// The pair table of a mixture (`plan_pairs`); absent for one species.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pairs: Option<Vec<super::plan_pairs::PairRow>>,
 }
 
 /// Effective stiffness number of a Hertz contact: the tangent stiffness kn = 2 E* sqrt(R* δ)
@@ -234,6 +237,10 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
         nominal_particle_steps_per_s: NOMINAL_PARTICLE_STEPS_PER_S,
         physics,
         warnings,
+        pairs: super::plan_pairs::pair_table(
+            p,
+            matches!(p.cell.kind, crate::sim::CellKind::WallShear(_)),
+        ),
     }
 }
 

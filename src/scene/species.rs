@@ -1,8 +1,9 @@
 //! Mixtures of species: `[[species]]` entries (name, diameter, polydispersity, number
-//! fraction), the `[[pair]]` table (which pairs of species are cohesive; seed 002: cohesion
-//! only between large–large pairs, or only large–small), and `[mixture]` (number ratio
-//! n = N₂/N₁ and size ratio s = d₂/d₁ of a two-species mixture, the sweep keys of seed 002
-//! figs. 4.4 and 4.7), resolved into the engine's `SpeciesParams` and cohesive pairs.
+//! fraction, density; their contact materials in `scene::materials`), the `[[pair]]` table
+//! (which pairs of species are cohesive — seed 002: cohesion only between large–large pairs,
+//! or only large–small — and their friction), and `[mixture]` (number ratio n = N₂/N₁ and
+//! size ratio s = d₂/d₁ of a two-species mixture, the sweep keys of seed 002 figs. 4.4 and
+//! 4.7), resolved into the engine's `SpeciesParams` and cohesive pairs.
 //!
 //! ```toml
 //! [[species]]
@@ -11,12 +12,14 @@
 //! polydispersity = 0.1
 //! [[species]]
 //! name = "lubricant"
+//! friction = 0.05        # optional, like density, rolling_friction, normal_stiffness,
+//!                        # youngs_modulus, poisson_ratio (default: [particles]/[contact])
 //! [mixture]
 //! number_ratio = 2.0     # N_lubricant / N_large
 //! size_ratio = 0.2       # d_lubricant / d_large
 //! [[pair]]
 //! species = ["large", "large"]
-//! cohesion = true
+//! cohesion = true        # optional; friction, rolling_friction optional too
 //! ```
 
 use super::checks::{check, Range};
@@ -35,6 +38,16 @@ pub struct SpeciesConfig {
     pub polydispersity: f64,
     /// Fraction of `particles.count` (or from `mixture.number_ratio`).
     pub number_fraction: Option<f64>,
+    /// Grain density, kg/m³ (default `particles.density`).
+    pub density: Option<f64>,
+    /// Sliding and rolling friction of like pairs (default the `[contact]` values).
+    pub friction: Option<f64>,
+    pub rolling_friction: Option<f64>,
+    /// kn of a like pair, N/m (linear; default `contact.normal_stiffness` or κ P d).
+    pub normal_stiffness: Option<f64>,
+    /// E, Pa, and ν (hertz-mindlin; default the `[contact]` values).
+    pub youngs_modulus: Option<f64>,
+    pub poisson_ratio: Option<f64>,
 }
 
 /// `[[pair]]` as written.
@@ -42,8 +55,12 @@ pub struct SpeciesConfig {
 #[serde(deny_unknown_fields)]
 pub struct PairConfig {
     pub species: [String; 2],
-    /// Whether `[cohesion]` acts between these two species.
-    pub cohesion: bool,
+    /// Whether `[cohesion]` acts between these two species (when no entry sets it, between
+    /// all; when some do, between those set true only).
+    pub cohesion: Option<bool>,
+    /// Sliding and rolling friction of this pair (default: mixed from the two species).
+    pub friction: Option<f64>,
+    pub rolling_friction: Option<f64>,
 }
 
 /// `[mixture]` as written.
@@ -158,13 +175,46 @@ pub fn resolve(
             ((f * count as f64).round() as usize).min(count - placed)
         };
         placed += n;
+        let density = s
+            .density
+            .map(|rho| check(&key("density"), rho, Range::POSITIVE))
+            .transpose()?;
         out.push(SpeciesParams {
             name: s.name.clone(),
             diameter: d,
             polydispersity: w,
             count: n,
+            density,
         });
     }
+    let cohesive = match pairs {
+        None => None,
+        Some(ps) => {
+            let indexed = pair_indices(sp, ps)?;
+            if !has_cohesion && ps.iter().any(|p| p.cohesion == Some(true)) {
+                return Err(
+                    "pair.cohesion = true needs a [cohesion] section (the model and its strength)"
+                        .into(),
+                );
+            }
+            if ps.iter().all(|p| p.cohesion.is_none()) {
+                None
+            } else {
+                Some(
+                    ps.iter()
+                        .zip(indexed)
+                        .filter(|(p, _)| p.cohesion == Some(true))
+                        .map(|(_, ab)| ab)
+                        .collect(),
+                )
+            }
+        }
+    };
+    Ok((out, cohesive))
+}
+
+/// The species indices of each `[[pair]]` entry, refusing unknown names and a pair given twice.
+pub fn pair_indices(sp: &[SpeciesConfig], ps: &[PairConfig]) -> Result<Vec<[u8; 2]>, String> {
     let index = |name: &str| {
         sp.iter().position(|s| s.name == name).ok_or_else(|| {
             let known: Vec<&str> = sp.iter().map(|s| s.name.as_str()).collect();
@@ -174,26 +224,18 @@ pub fn resolve(
             )
         })
     };
-    let cohesive = match pairs {
-        None => None,
-        Some(ps) => {
-            if !has_cohesion && ps.iter().any(|p| p.cohesion) {
-                return Err(
-                    "pair.cohesion = true needs a [cohesion] section (the model and its strength)"
-                        .into(),
-                );
-            }
-            let mut v = Vec::new();
-            for p in ps {
-                let (a, b) = (index(&p.species[0])?, index(&p.species[1])?);
-                if p.cohesion {
-                    v.push([a as u8, b as u8]);
-                }
-            }
-            Some(v)
+    let mut out: Vec<[u8; 2]> = Vec::with_capacity(ps.len());
+    for p in ps {
+        let ab = [index(&p.species[0])? as u8, index(&p.species[1])? as u8];
+        if out.iter().any(|o| *o == ab || *o == [ab[1], ab[0]]) {
+            return Err(format!(
+                "pair.species = [\"{}\", \"{}\"] is given twice",
+                p.species[0], p.species[1]
+            ));
         }
-    };
-    Ok((out, cohesive))
+        out.push(ab);
+    }
+    Ok(out)
 }
 
 /// Number fractions must sum to 1 within this (they are written with a few digits).

@@ -248,6 +248,7 @@ fn contact(
                 .map(|co| super::cohesion::resolve(co, &model))
                 .transpose()?,
             model,
+            species: None,
         },
         kappa,
     ))
@@ -476,6 +477,13 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
     let (mut contact, stiffness_ratio) = contact(cfg, pressure, particles.diameter)?;
     if let (Some(c), Some(pairs)) = (contact.cohesion.as_mut(), cohesive_pairs) {
         c.pairs = Some(pairs);
+    }
+    contact.species =
+        super::materials::resolve(cfg.species.as_deref(), cfg.pair.as_deref(), &contact)?;
+    let own_density = particles.species.iter().any(|s| s.density.is_some());
+    if lubrication.is_some() && (contact.species.is_some() || own_density) {
+        // The lubrication stage and its time-step bound take one material and one density.
+        return Err("lubrication: runs with one grain material only (no species.density, species.friction, species stiffness or pair.friction)".into());
     }
     let profiles = wall_shear::profiles(cfg, particles.diameter)?;
     let (run, checkpoint_strain) = run(cfg, base_dir, &mut warnings)?;

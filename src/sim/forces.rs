@@ -207,8 +207,9 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             let r2 = norm2(l);
             let rj = at1(radius, j);
             let rs = ri + rj;
-            // Species only matter to a cohesive law (a dry kernel never reads them).
-            let species = if L::COHESIVE {
+            // Species only matter to a cohesive law or a mixture (a single-material dry
+            // kernel never reads them).
+            let species = if L::COHESIVE || L::SPECIES {
                 [species_of(w, i), species_of(w, j)]
             } else {
                 [0, 0]

@@ -18,6 +18,9 @@ pub struct Packing {
     pub offset: f64,
     pub positions: Vec<V3>,
     pub diameters: Vec<f64>,
+    /// Species index of each particle (absent: all of species 0, as one-species packings).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub species: Vec<u8>,
 }
 
 impl Packing {
@@ -26,9 +29,14 @@ impl Packing {
         let n = w.len();
         let mut positions = vec![[0.0; 3]; n];
         let mut diameters = vec![0.0; n];
+        let mixed = w.species.iter().any(|&s| s != 0);
+        let mut species = vec![0; if mixed { n } else { 0 }];
         for k in 0..n {
             positions[w.id[k] as usize] = w.pos[k];
             diameters[w.id[k] as usize] = 2.0 * w.radius[k];
+            if mixed {
+                species[w.id[k] as usize] = w.species[k];
+            }
         }
         Packing {
             format: PACKING_FORMAT,
@@ -36,21 +44,26 @@ impl Packing {
             offset: w.cell.offset,
             positions,
             diameters,
+            species,
         }
     }
 
-    /// A world at rest holding this packing.
+    /// A world at rest holding this packing, its grains of density `density`.
     pub fn to_world(&self, density: f64) -> World {
         let cell = LeesEdwardsCell {
             l: self.cell,
             offset: self.offset,
         };
-        World::new(
+        let mut w = World::new(
             cell,
             self.positions.clone(),
             self.diameters.iter().map(|d| 0.5 * d).collect(),
             density,
-        )
+        );
+        if !self.species.is_empty() {
+            w.species.clone_from(&self.species);
+        }
+        w
     }
 
     pub fn save(&self, path: &Path) -> Result<(), SimError> {
@@ -70,6 +83,14 @@ impl Packing {
                 "packing {}: format {} (expected {PACKING_FORMAT})",
                 path.display(),
                 p.format
+            )));
+        }
+        if !p.species.is_empty() && p.species.len() != p.positions.len() {
+            return Err(SimError::Io(format!(
+                "packing {}: {} species for {} positions",
+                path.display(),
+                p.species.len(),
+                p.positions.len()
             )));
         }
         if p.positions.len() != p.diameters.len() || p.positions.len() < 2 {

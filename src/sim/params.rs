@@ -71,6 +71,9 @@ pub struct SpeciesParams {
     pub polydispersity: f64,
     /// Number of particles of this species.
     pub count: usize,
+    /// Grain density of this species, kg/m³; `None` = `particles.density`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density: Option<f64>,
 }
 
 /// The normal/tangential elastic model of a contact.
@@ -102,6 +105,57 @@ pub struct ContactParams {
     /// Cohesion; `None` for dry grains (no cohesion code is compiled into their kernel).
     #[serde(default)]
     pub cohesion: Option<CohesionParams>,
+    /// Contact materials per species and per pair; `None` when every pair has the values
+    /// above (then the single-material law runs, with no table lookup).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub species: Option<SpeciesContacts>,
+}
+
+/// The contact materials of a mixture: one per species (index = `World::species`, the wall
+/// particles' species last) and the pair entries that override the mixed friction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SpeciesContacts {
+    pub materials: Vec<SpeciesMaterial>,
+    pub pairs: Vec<PairFriction>,
+}
+
+/// The contact material of one species. Unlike pairs mix (`contact::mixture`): friction and
+/// rolling friction by geometric mean, linear kn in series, Hertz E*, G* from each E, ν.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SpeciesMaterial {
+    /// The species' elastic constants (kn, or E and ν; the linear ratios are the scene's).
+    pub model: ElasticModel,
+    pub friction: f64,
+    pub rolling_friction: f64,
+}
+
+/// Friction of one pair of species set in the pair table (`None`: mixed from the species).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PairFriction {
+    pub species: [u8; 2],
+    pub friction: Option<f64>,
+    pub rolling_friction: Option<f64>,
+}
+
+impl ContactParams {
+    /// Whether any pair has rolling resistance (decides the kernel variant and the history).
+    pub fn any_rolling(&self) -> bool {
+        self.rolling_friction > 0.0
+            || self.species.as_ref().is_some_and(|s| {
+                s.materials.iter().any(|m| m.rolling_friction > 0.0)
+                    || s.pairs.iter().any(|p| p.rolling_friction.is_some_and(|r| r > 0.0))
+            })
+    }
+}
+
+impl ParticleParams {
+    /// Density of species `k` (the wall species and a one-species scene: `density`), kg/m³.
+    pub fn species_density(&self, k: usize) -> f64 {
+        self.species
+            .get(k)
+            .and_then(|s| s.density)
+            .unwrap_or(self.density)
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

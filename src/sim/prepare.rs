@@ -273,7 +273,15 @@ pub fn insert_random(p: &SimParams) -> Result<World, SimError> {
     }
     let mut world = World::new(cell, pos, radius, p.particles.density);
     world.species = species;
+    if has_species_densities(p) {
+        world.set_species_densities(|s| p.particles.species_density(s));
+    }
     Ok(world)
+}
+
+/// Whether a species has a density of its own (else every mass is `particles.density`'s).
+pub fn has_species_densities(p: &SimParams) -> bool {
+    p.particles.species.iter().any(|s| s.density.is_some())
 }
 
 /// A hash grid of cell width ≥ 2 R_max for the insertion: an overlap can only be with a

@@ -49,6 +49,7 @@ pub fn dense_shear(
             friction: 0.5,
             rolling_friction: 0.0,
             cohesion: None,
+            species: None,
         },
         cell: CellParams {
             kind: CellKind::PeriodicShear,

@@ -221,7 +221,7 @@ impl Simulation {
             params: params.clone(),
             pipe: Pipeline::new(
                 SKIN_FRACTION * params.particles.diameter,
-                params.contact.rolling_friction > 0.0,
+                params.contact.any_rolling(),
             ),
             world,
             model,
@@ -243,7 +243,12 @@ impl Simulation {
     /// Δt = run.timestep_fraction × t_c, or less if the explicit lubrication terms need it
     /// (`lubrication_stage::timestep_limit`).
     fn derive_timestep(&mut self) -> Result<(), SimError> {
-        self.t_c = collision_time(&self.model, &self.params, &self.world.radius);
+        self.t_c = collision_time(
+            &self.model,
+            &self.params,
+            &self.world.radius,
+            &self.world.species,
+        );
         self.dt = self.params.run.timestep_fraction * self.t_c;
         self.dt = self
             .dt
@@ -390,6 +395,10 @@ impl Simulation {
     /// Replace the world by a saved packing (at rest); Δt is re-derived from its diameters.
     pub fn load_packing(&mut self, path: &Path) -> Result<(), SimError> {
         let mut w = Packing::load(path)?.to_world(self.params.particles.density);
+        if super::prepare::has_species_densities(&self.params) {
+            let p = &self.params.particles;
+            w.set_species_densities(|s| p.species_density(s));
+        }
         for k in 0..w.len() {
             let mut p = w.pos[k];
             w.cell.wrap(&mut p);

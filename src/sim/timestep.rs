@@ -1,7 +1,8 @@
 //! The binary collision time that sets Δt = run.timestep_fraction × t_c.
 //!
 //! Linear spring–dashpot: the exact damped half-period of the stiffest, lightest pair,
-//! t_c = π/√(kn/m* − (γn/2m*)²) with m* = m_min/2.
+//! t_c = π/√(kn/m* − (γn/2m*)²) with m* = m_min/2 (one material; a mixture takes the shortest
+//! over its pairs of species, each with its own kn and m*).
 //!
 //! Hertz–Mindlin: the Hertz contact duration depends on the impact velocity v,
 //! t_c = 2.868 (m*²/(R* E*² v))^{1/5} (Johnson 1985 §11.4). We evaluate it for the lightest
@@ -12,47 +13,86 @@
 //! √(P/ρs), so this t_c is on the safe (short) side. Without any velocity scale (γ̇ = 0 at
 //! imposed volume) the Rayleigh time t_R = π R_min √(ρs/G)/(0.1631ν + 0.8766) is used.
 
+use super::contact::cohesion::MAX_SPECIES;
 use super::contact::{ContactModel, NormalUnit};
 use super::params::{ElasticModel, SimParams, Target};
 
-/// Binary collision time t_c, s, for spheres of the given radii.
-pub fn collision_time(model: &ContactModel, params: &SimParams, radii: &[f64]) -> f64 {
-    let rho = params.particles.density;
-    let r_min = radii.iter().cloned().fold(f64::INFINITY, f64::min);
-    let m_min = rho * 4.0 / 3.0 * std::f64::consts::PI * r_min.powi(3);
-    let m_eff = 0.5 * m_min;
-    let r_eff = 0.5 * r_min;
-    match model.normal_unit() {
-        NormalUnit::Linear(l) => l.collision_time(m_eff),
-        NormalUnit::Hertz(h) => {
-            let v = characteristic_velocity(params);
-            if v > 0.0 {
-                h.collision_time(m_eff, r_eff, v)
+/// Binary collision time t_c, s, of the stiffest, lightest pair among spheres of the given
+/// radii and species (empty `species`: all of species 0): for each pair of species present
+/// (a, b), the smallest sphere of each, m* and R* of the two (m_a/2 and R_a/2 for a like pair),
+/// and that pair's normal unit; the shortest time wins.
+pub fn collision_time(
+    model: &ContactModel,
+    params: &SimParams,
+    radii: &[f64],
+    species: &[u8],
+) -> f64 {
+    let mut r_min = [f64::INFINITY; MAX_SPECIES];
+    for (k, r) in radii.iter().enumerate() {
+        let s = species.get(k).map_or(0, |&s| s as usize % MAX_SPECIES);
+        r_min[s] = r_min[s].min(*r);
+    }
+    let present: Vec<usize> = (0..MAX_SPECIES).filter(|&s| r_min[s].is_finite()).collect();
+    let mass = |s: usize| {
+        params.particles.species_density(s) * 4.0 / 3.0 * std::f64::consts::PI * r_min[s].powi(3)
+    };
+    let v = characteristic_velocity(params);
+    let mut t_c = f64::INFINITY;
+    for (x, &a) in present.iter().enumerate() {
+        for &b in &present[x..] {
+            let (m_eff, r_eff) = if a == b {
+                (0.5 * mass(a), 0.5 * r_min[a])
             } else {
-                rayleigh_time(params, r_min)
-            }
+                let (ma, mb) = (mass(a), mass(b));
+                let (ra, rb) = (r_min[a], r_min[b]);
+                (ma * mb / (ma + mb), ra * rb / (ra + rb))
+            };
+            let t = match model.normal_unit(a as u8, b as u8) {
+                NormalUnit::Linear(l) => l.collision_time(m_eff),
+                NormalUnit::Hertz(h) if v > 0.0 => h.collision_time(m_eff, r_eff, v),
+                NormalUnit::Hertz(_) => rayleigh_time(params, a, r_min[a]).min(rayleigh_time(
+                    params,
+                    b,
+                    r_min[b],
+                )),
+            };
+            t_c = t_c.min(t);
         }
     }
+    t_c
 }
 
-/// v_c = max(γ̇ d, √(P/ρs)), m/s (see the module doc).
+/// Smallest grain density of the scene (the species' and `particles.density`), kg/m³.
+fn lightest_density(params: &SimParams) -> f64 {
+    let p = &params.particles;
+    (0..p.species.len()).fold(p.density, |m, k| m.min(p.species_density(k)))
+}
+
+/// v_c = max(γ̇ d, √(P/ρs)), m/s (see the module doc; ρs the lightest species').
 pub fn characteristic_velocity(params: &SimParams) -> f64 {
     let shear = params.control.shear_rate * params.particles.diameter;
     match params.control.target {
-        Target::Pressure(p) => shear.max((p / params.particles.density).sqrt()),
+        Target::Pressure(p) => shear.max((p / lightest_density(params)).sqrt()),
         Target::SolidFraction(_) => shear,
     }
 }
 
-/// Rayleigh wave time of the smallest sphere, s.
-fn rayleigh_time(params: &SimParams, r_min: f64) -> f64 {
-    let (e, nu) = match params.contact.model {
+/// Rayleigh wave time of the smallest sphere of species `s`, s.
+fn rayleigh_time(params: &SimParams, s: usize, r_min: f64) -> f64 {
+    let model = params
+        .contact
+        .species
+        .as_ref()
+        .and_then(|m| m.materials.get(s))
+        .map_or(&params.contact.model, |m| &m.model);
+    let (e, nu) = match model {
         ElasticModel::HertzMindlin {
             youngs_modulus,
             poisson_ratio,
-        } => (youngs_modulus, poisson_ratio),
+        } => (*youngs_modulus, *poisson_ratio),
         ElasticModel::Linear { .. } => return f64::NAN,
     };
     let g = e / (2.0 * (1.0 + nu));
-    std::f64::consts::PI * r_min * (params.particles.density / g).sqrt() / (0.1631 * nu + 0.8766)
+    let rho = params.particles.species_density(s);
+    std::f64::consts::PI * r_min * (rho / g).sqrt() / (0.1631 * nu + 0.8766)
 }

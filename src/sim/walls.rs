@@ -19,7 +19,7 @@ use super::cell::LeesEdwardsCell;
 use super::neighbour::PairList;
 use super::params::{SimParams, WallDrive, WallShearParams};
 use super::pipeline::PREP_GAS_FRACTION;
-use super::prepare::{draw_radii, place_between, INSERT_SOLID_FRACTION};
+use super::prepare::{draw_radii, has_species_densities, place_between, INSERT_SOLID_FRACTION};
 use super::rng::Rng;
 use super::simulation::SimError;
 use super::vec3::*;
@@ -124,6 +124,13 @@ pub fn insert_between_walls(
     let mut world = World::new(cell, pos, all_r, rho);
     world.kind = kind;
     world.species = species;
+    if has_species_densities(p) {
+        world.set_species_densities(|s| p.particles.species_density(s));
+    }
+    let grain_mass = (0..world.len())
+        .filter(|&i| world.is_grain(i))
+        .map(|i| 1.0 / world.inv_mass[i])
+        .sum();
     world.walls = Some(WallMotion {
         top_velocity: [0.0; 3],
         gravity: wp.gravity,
@@ -140,7 +147,7 @@ pub fn insert_between_walls(
             area: lx * lz,
             top_mass: m_wall * per_wall as f64,
             size_xz: [lx, lz],
-            grain_mass: rho * solid,
+            grain_mass,
         },
     ))
 }

@@ -90,6 +90,17 @@ impl World {
             steps: 0,
         }
     }
+    /// Set each particle's mass and moment of inertia from the density of its species
+    /// (`density(species)`, kg/m³), by the same formulas as `new`.
+    pub fn set_species_densities(&mut self, density: impl Fn(usize) -> f64) {
+        for k in 0..self.len() {
+            let rho = density(self.species.get(k).map_or(0, |&s| s as usize));
+            let r = self.radius[k];
+            let m = rho * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+            self.inv_mass[k] = 1.0 / m;
+            self.inv_inertia[k] = 1.0 / (0.4 * m * r * r);
+        }
+    }
     pub fn len(&self) -> usize {
         self.pos.len()
     }

@@ -99,6 +99,7 @@ pub struct Cohesive<L: ContactLaw, C: CohesionLaw> {
 impl<L: ContactLaw, C: CohesionLaw> ContactLaw for Cohesive<L, C> {
     const ROLLING: bool = L::ROLLING;
     const COHESIVE: bool = true;
+    const SPECIES: bool = L::SPECIES;
     #[inline(always)]
     fn bond_reach(&self, species: [u8; 2], r_eff: f64) -> f64 {
         if self.pairs.on(species) {

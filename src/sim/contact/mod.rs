@@ -6,6 +6,9 @@
 //! Cohesion (`cohesion`: SJKR in `cohesion_sjkr`, JKR in `cohesion_jkr`) wraps a composed
 //! dry law as `Cohesive<L, C>` for the pairs of species its table switches on.
 //!
+//! A mixture of materials (`mixture`) replaces the composed law by `Mixture<N, ROLLING>`, one
+//! composed law per pair of species looked up by the pair's species.
+//!
 //! `Composed<N, ROLLING>` is monomorphised: the kernel is compiled once per model and the
 //! choice is made once per run (`ContactModel`), never inside the pair loop.
 
@@ -15,6 +18,7 @@ pub mod cohesion_sjkr;
 pub mod lubricated_pair;
 pub mod lubrication;
 pub mod maxwell;
+pub mod mixture;
 pub mod normal;
 pub mod rolling;
 pub mod tangential;
@@ -24,6 +28,7 @@ use super::vec3::V3;
 pub use cohesion::{CohesionLaw, Cohesive, PairTable};
 pub use cohesion_jkr::Jkr;
 pub use cohesion_sjkr::Sjkr;
+pub use mixture::Mixture;
 pub use normal::{HertzMindlin, LinearSpringDashpot, NormalLaw, NormalResponse};
 pub use rolling::RollingResistance;
 pub use tangential::CoulombSpring;
@@ -62,7 +67,8 @@ pub struct PairKinematics {
     pub r_eff: f64,
     /// Radii Ri, Rj, m.
     pub radii: [f64; 2],
-    /// Species of i and j (filled only for cohesive laws, `[0, 0]` otherwise).
+    /// Species of i and j (filled only for laws that read them, `ContactLaw::SPECIES` or
+    /// `COHESIVE`; `[0, 0]` otherwise).
     pub species: [u8; 2],
 }
 
@@ -72,6 +78,8 @@ pub trait ContactLaw: Copy + Send + Sync {
     const ROLLING: bool;
     /// Whether the law has cohesion (decides whether the kernel keeps bonds past contact).
     const COHESIVE: bool = false;
+    /// Whether the law depends on the pair's species (a mixture of materials).
+    const SPECIES: bool = false;
     /// How far past contact a bonded pair of these species still interacts, m.
     #[inline(always)]
     fn bond_reach(&self, _species: [u8; 2], _r_eff: f64) -> f64 {
@@ -142,6 +150,16 @@ pub enum ContactModel {
     HertzRollingSjkr(Cohesive<Composed<HertzMindlin, true>, Sjkr>),
     HertzJkr(Cohesive<Composed<HertzMindlin, false>, Jkr>),
     HertzRollingJkr(Cohesive<Composed<HertzMindlin, true>, Jkr>),
+    LinearMix(Mixture<LinearSpringDashpot, false>),
+    LinearRollingMix(Mixture<LinearSpringDashpot, true>),
+    HertzMix(Mixture<HertzMindlin, false>),
+    HertzRollingMix(Mixture<HertzMindlin, true>),
+    LinearMixSjkr(Cohesive<Mixture<LinearSpringDashpot, false>, Sjkr>),
+    LinearRollingMixSjkr(Cohesive<Mixture<LinearSpringDashpot, true>, Sjkr>),
+    HertzMixSjkr(Cohesive<Mixture<HertzMindlin, false>, Sjkr>),
+    HertzRollingMixSjkr(Cohesive<Mixture<HertzMindlin, true>, Sjkr>),
+    HertzMixJkr(Cohesive<Mixture<HertzMindlin, false>, Jkr>),
+    HertzRollingMixJkr(Cohesive<Mixture<HertzMindlin, true>, Jkr>),
 }
 
 /// The normal unit of a model (what the time step is derived from).
@@ -151,9 +169,78 @@ pub enum NormalUnit<'a> {
     Hertz(&'a HertzMindlin),
 }
 
+/// A dry law, a cohesion unit and the Jkr unit's E*, turned into the model's variant.
+trait IntoModel: ContactLaw {
+    fn plain(self) -> ContactModel;
+    fn sjkr(self, c: Cohesive<Self, Sjkr>) -> ContactModel;
+    /// `None`: no JKR variant for this elastic model (linear).
+    fn jkr(self, c: Cohesive<Self, Jkr>) -> Option<ContactModel>;
+}
+
+macro_rules! into_model {
+    ($law:ty, $plain:ident, $sjkr:ident) => {
+        into_model!(@impl $law, $plain, $sjkr, |_c| None);
+    };
+    ($law:ty, $plain:ident, $sjkr:ident, $jkr:ident) => {
+        into_model!(@impl $law, $plain, $sjkr, |c| Some(ContactModel::$jkr(c)));
+    };
+    (@impl $law:ty, $plain:ident, $sjkr:ident, $jkr:expr) => {
+        impl IntoModel for $law {
+            fn plain(self) -> ContactModel {
+                ContactModel::$plain(self)
+            }
+            fn sjkr(self, c: Cohesive<Self, Sjkr>) -> ContactModel {
+                ContactModel::$sjkr(c)
+            }
+            #[allow(clippy::redundant_closure_call)]
+            fn jkr(self, c: Cohesive<Self, Jkr>) -> Option<ContactModel> {
+                ($jkr)(c)
+            }
+        }
+    };
+}
+into_model!(Composed<LinearSpringDashpot, false>, Linear, LinearSjkr);
+into_model!(Composed<LinearSpringDashpot, true>, LinearRolling, LinearRollingSjkr);
+into_model!(Composed<HertzMindlin, false>, Hertz, HertzSjkr, HertzJkr);
+into_model!(Composed<HertzMindlin, true>, HertzRolling, HertzRollingSjkr, HertzRollingJkr);
+into_model!(Mixture<LinearSpringDashpot, false>, LinearMix, LinearMixSjkr);
+into_model!(Mixture<LinearSpringDashpot, true>, LinearRollingMix, LinearRollingMixSjkr);
+into_model!(Mixture<HertzMindlin, false>, HertzMix, HertzMixSjkr, HertzMixJkr);
+into_model!(Mixture<HertzMindlin, true>, HertzRollingMix, HertzRollingMixSjkr, HertzRollingMixJkr);
+
+/// The model of a dry law `dry` with the scene's cohesion (`e_star` for JKR).
+fn with_cohesion<L: IntoModel>(
+    dry: L,
+    cohesion: Option<CohesionModel>,
+    pairs: PairTable,
+    e_star: f64,
+) -> Result<ContactModel, String> {
+    match cohesion {
+        None => Ok(dry.plain()),
+        Some(CohesionModel::Sjkr { energy_density }) => Ok(dry.sjkr(Cohesive {
+            dry,
+            cohesion: Sjkr { energy_density },
+            pairs,
+        })),
+        Some(CohesionModel::Jkr { work_of_adhesion }) => dry
+            .jkr(Cohesive {
+                dry,
+                cohesion: Jkr {
+                    work_of_adhesion,
+                    e_star,
+                },
+                pairs,
+            })
+            .ok_or_else(|| {
+                "cohesion.model = \"jkr\" needs contact.model = \"hertz-mindlin\"".into()
+            }),
+    }
+}
+
 impl ContactModel {
     /// Derive every constant from the physical inputs (validated by the caller); refuses a
-    /// cohesion model the elastic model cannot carry (JKR needs Hertz's E*).
+    /// cohesion model the elastic model cannot carry (JKR needs Hertz's E*, and one E* for
+    /// every pair).
     pub fn new(p: &ContactParams) -> Result<ContactModel, String> {
         if let Some(c) = &p.cohesion {
             if let Some(e) = cohesion::check(c, &p.model) {
@@ -166,83 +253,90 @@ impl ContactModel {
         let rolling = RollingResistance {
             friction: p.rolling_friction,
         };
-        let roll = p.rolling_friction > 0.0;
+        let roll = p.any_rolling();
         let pairs = match p.cohesion.as_ref().and_then(|c| c.pairs.as_ref()) {
             Some(list) => PairTable::from_pairs(list),
             None => PairTable::all(),
         };
         let cohesion = p.cohesion.as_ref().map(|c| c.model);
-        macro_rules! wrap {
-            ($dry:expr, $c:expr) => {
-                Cohesive {
-                    dry: $dry,
-                    cohesion: $c,
-                    pairs,
-                }
-            };
+        let mix = p.species.as_ref();
+        if let (Some(m), Some(CohesionModel::Jkr { .. })) = (mix, cohesion) {
+            if m.materials.iter().any(|s| s.model != p.model) {
+                return Err("cohesion.model = \"jkr\" needs one youngs_modulus and poisson_ratio for every species (the JKR unit takes one E*)".into());
+            }
         }
-        Ok(match p.model {
-            ElasticModel::Linear {
-                kn,
-                tangential_ratio,
-                tangential_damping_ratio,
-            } => {
-                let normal = LinearSpringDashpot::new(
+        let e = p.restitution;
+        match (&p.model, mix) {
+            (
+                ElasticModel::Linear {
                     kn,
                     tangential_ratio,
                     tangential_damping_ratio,
-                    p.restitution,
-                );
+                },
+                None,
+            ) => {
+                let normal =
+                    LinearSpringDashpot::new(*kn, *tangential_ratio, *tangential_damping_ratio, e);
                 let (plain, rolled) = both_variants(normal, tangential, rolling);
-                match (roll, cohesion) {
-                    (false, None) => ContactModel::Linear(plain),
-                    (true, None) => ContactModel::LinearRolling(rolled),
-                    (false, Some(CohesionModel::Sjkr { energy_density })) => {
-                        ContactModel::LinearSjkr(wrap!(plain, Sjkr { energy_density }))
-                    }
-                    (true, Some(CohesionModel::Sjkr { energy_density })) => {
-                        ContactModel::LinearRollingSjkr(wrap!(rolled, Sjkr { energy_density }))
-                    }
-                    (_, Some(CohesionModel::Jkr { .. })) => {
-                        return Err(
-                            "cohesion.model = \"jkr\" needs contact.model = \"hertz-mindlin\""
-                                .into(),
-                        )
-                    }
+                match roll {
+                    false => with_cohesion(plain, cohesion, pairs, f64::NAN),
+                    true => with_cohesion(rolled, cohesion, pairs, f64::NAN),
                 }
             }
-            ElasticModel::HertzMindlin {
-                youngs_modulus,
-                poisson_ratio,
-            } => {
-                let normal = HertzMindlin::new(youngs_modulus, poisson_ratio, p.restitution);
+            (
+                ElasticModel::HertzMindlin {
+                    youngs_modulus,
+                    poisson_ratio,
+                },
+                None,
+            ) => {
+                let normal = HertzMindlin::new(*youngs_modulus, *poisson_ratio, e);
                 let (plain, rolled) = both_variants(normal, tangential, rolling);
-                let jkr = |work_of_adhesion| Jkr {
-                    work_of_adhesion,
-                    e_star: normal.e_star,
-                };
-                match (roll, cohesion) {
-                    (false, None) => ContactModel::Hertz(plain),
-                    (true, None) => ContactModel::HertzRolling(rolled),
-                    (false, Some(CohesionModel::Sjkr { energy_density })) => {
-                        ContactModel::HertzSjkr(wrap!(plain, Sjkr { energy_density }))
-                    }
-                    (true, Some(CohesionModel::Sjkr { energy_density })) => {
-                        ContactModel::HertzRollingSjkr(wrap!(rolled, Sjkr { energy_density }))
-                    }
-                    (false, Some(CohesionModel::Jkr { work_of_adhesion })) => {
-                        ContactModel::HertzJkr(wrap!(plain, jkr(work_of_adhesion)))
-                    }
-                    (true, Some(CohesionModel::Jkr { work_of_adhesion })) => {
-                        ContactModel::HertzRollingJkr(wrap!(rolled, jkr(work_of_adhesion)))
-                    }
+                match roll {
+                    false => with_cohesion(plain, cohesion, pairs, normal.e_star),
+                    true => with_cohesion(rolled, cohesion, pairs, normal.e_star),
                 }
             }
-        })
+            (ElasticModel::Linear { .. }, Some(m)) => {
+                let unit = |a, b| mixture::linear_pair(&m.materials, a, b, e);
+                match roll {
+                    false => with_cohesion(
+                        mixture::build::<_, false>(&m.materials, &m.pairs, unit),
+                        cohesion,
+                        pairs,
+                        f64::NAN,
+                    ),
+                    true => with_cohesion(
+                        mixture::build::<_, true>(&m.materials, &m.pairs, unit),
+                        cohesion,
+                        pairs,
+                        f64::NAN,
+                    ),
+                }
+            }
+            (ElasticModel::HertzMindlin { .. }, Some(m)) => {
+                let unit = |a, b| mixture::hertz_pair(&m.materials, a, b, e);
+                let e_star = unit(0, 0).e_star;
+                match roll {
+                    false => with_cohesion(
+                        mixture::build::<_, false>(&m.materials, &m.pairs, unit),
+                        cohesion,
+                        pairs,
+                        e_star,
+                    ),
+                    true => with_cohesion(
+                        mixture::build::<_, true>(&m.materials, &m.pairs, unit),
+                        cohesion,
+                        pairs,
+                        e_star,
+                    ),
+                }
+            }
+        }
     }
 
-    /// The normal unit of the dry part.
-    pub fn normal_unit(&self) -> NormalUnit<'_> {
+    /// The normal unit of the dry part between species a and b (one unit unless a mixture).
+    pub fn normal_unit(&self, a: u8, b: u8) -> NormalUnit<'_> {
         use ContactModel::*;
         match self {
             Linear(l) => NormalUnit::Linear(&l.normal),
@@ -255,6 +349,16 @@ impl ContactModel {
             HertzRollingSjkr(l) => NormalUnit::Hertz(&l.dry.normal),
             HertzJkr(l) => NormalUnit::Hertz(&l.dry.normal),
             HertzRollingJkr(l) => NormalUnit::Hertz(&l.dry.normal),
+            LinearMix(l) => NormalUnit::Linear(&l.pair(a, b).normal),
+            LinearRollingMix(l) => NormalUnit::Linear(&l.pair(a, b).normal),
+            HertzMix(l) => NormalUnit::Hertz(&l.pair(a, b).normal),
+            HertzRollingMix(l) => NormalUnit::Hertz(&l.pair(a, b).normal),
+            LinearMixSjkr(l) => NormalUnit::Linear(&l.dry.pair(a, b).normal),
+            LinearRollingMixSjkr(l) => NormalUnit::Linear(&l.dry.pair(a, b).normal),
+            HertzMixSjkr(l) => NormalUnit::Hertz(&l.dry.pair(a, b).normal),
+            HertzRollingMixSjkr(l) => NormalUnit::Hertz(&l.dry.pair(a, b).normal),
+            HertzMixJkr(l) => NormalUnit::Hertz(&l.dry.pair(a, b).normal),
+            HertzRollingMixJkr(l) => NormalUnit::Hertz(&l.dry.pair(a, b).normal),
         }
     }
 }
@@ -294,6 +398,16 @@ macro_rules! with_contact_law {
             $crate::sim::contact::ContactModel::HertzRollingSjkr($law) => $body,
             $crate::sim::contact::ContactModel::HertzJkr($law) => $body,
             $crate::sim::contact::ContactModel::HertzRollingJkr($law) => $body,
+            $crate::sim::contact::ContactModel::LinearMix($law) => $body,
+            $crate::sim::contact::ContactModel::LinearRollingMix($law) => $body,
+            $crate::sim::contact::ContactModel::HertzMix($law) => $body,
+            $crate::sim::contact::ContactModel::HertzRollingMix($law) => $body,
+            $crate::sim::contact::ContactModel::LinearMixSjkr($law) => $body,
+            $crate::sim::contact::ContactModel::LinearRollingMixSjkr($law) => $body,
+            $crate::sim::contact::ContactModel::HertzMixSjkr($law) => $body,
+            $crate::sim::contact::ContactModel::HertzRollingMixSjkr($law) => $body,
+            $crate::sim::contact::ContactModel::HertzMixJkr($law) => $body,
+            $crate::sim::contact::ContactModel::HertzRollingMixJkr($law) => $body,
         }
     };
 }

@@ -93,10 +93,14 @@ impl HertzMindlin {
     pub fn new(youngs_modulus: f64, poisson_ratio: f64, restitution: f64) -> Self {
         let nu = poisson_ratio;
         let g = youngs_modulus / (2.0 * (1.0 + nu));
-        let l = restitution.ln();
-        let beta = l / (l * l + std::f64::consts::PI.powi(2)).sqrt();
         let e_star = youngs_modulus / (2.0 * (1.0 - nu * nu));
         let g_star = g / (2.0 * (2.0 - nu));
+        HertzMindlin::from_effective(e_star, g_star, restitution)
+    }
+    /// From the effective moduli E*, G* of a pair (unlike materials: `contact::mixture`).
+    pub fn from_effective(e_star: f64, g_star: f64, restitution: f64) -> Self {
+        let l = restitution.ln();
+        let beta = l / (l * l + std::f64::consts::PI.powi(2)).sqrt();
         HertzMindlin {
             e_star,
             g_star,
