@@ -124,3 +124,32 @@ fn a_fluid_scene_reports_its_stokes_and_viscous_numbers() {
         .unwrap()
         .starts_with("dry grains"));
 }
+
+#[test]
+fn a_mixture_plan_shows_its_pair_table() {
+    // The lubricated wall-shear scene of seed 002: lubricant friction 0.05, large 0.5, the
+    // large–lubricant pair set to 0.05 in the pair table, cohesion large–large only.
+    let p = plan_json("examples/scenes/wall_shear_lubricated.toml");
+    let rows = p["pairs"].as_array().expect("a pair table");
+    let row = |a: &str, b: &str| {
+        rows.iter()
+            .find(|r| r["species"][0] == a && r["species"][1] == b)
+            .unwrap_or_else(|| panic!("no row {a}–{b}: {rows:?}"))
+    };
+    // Three species with the walls: 6 unordered pairs.
+    assert_eq!(rows.len(), 6);
+    assert_eq!(row("large", "large")["friction"], 0.5);
+    assert_eq!(row("large", "large")["cohesive"], true);
+    assert_eq!(row("large", "lubricant")["friction"], 0.05);
+    assert_eq!(row("large", "lubricant")["cohesive"], false);
+    assert_eq!(row("lubricant", "lubricant")["friction"], 0.05);
+    // Unlisted unlike pair: the geometric mean √(0.05 · 0.5).
+    let mixed = row("lubricant", "wall")["friction"].as_f64().unwrap();
+    assert!((mixed - 0.025f64.sqrt()).abs() < 1e-15, "{mixed}");
+    // E* = E/(2(1 − ν²)) for like materials.
+    let e_star = row("large", "lubricant")["stiffness"].as_f64().unwrap();
+    assert!((e_star / (5e7 / (2.0 * (1.0 - 0.24f64.powi(2)))) - 1.0).abs() < 1e-14);
+    let (code, text, err) = plan(&["examples/scenes/wall_shear_lubricated.toml"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(text.contains("pair table:") && text.contains("large–lubricant"), "{text}");
+}

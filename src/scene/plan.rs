@@ -186,6 +186,11 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
             ", no rolling resistance".into()
         }
     ));
+    if p.contact.species.is_some() {
+        physics.push(
+            "mixture of materials: friction and stiffness per pair of species (the pair table; unlike species mix by geometric mean, springs in series / E*, G*)".into(),
+        );
+    }
     match inertial_number {
         Some(i) => physics.push(format!("flow regime: {}", regime_of_i(i))),
         None => physics.push(
