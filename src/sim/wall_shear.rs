@@ -15,9 +15,11 @@
 //! displacement over the gap at the start of shear. With a velocity drive the samples come
 //! every `run.sample_strain`; with a force drive the interval is set from the wall velocity
 //! of the last interval (at least `FORCE_DRIVE_MIN_INERTIAL` as an inertial number across the
-//! gap, which also bounds the run's duration if the cell jams).
+//! gap, which also bounds the run's duration if the cell jams), and at most
+//! `FORCE_DRIVE_MAX_INTERVAL_INERTIAL` inertial times long (the start-up from rest).
 
 use super::neighbour::PairList;
+use crate::measure::wall_fluctuations::fluctuations;
 use super::params::{WallDrive, WallLoad, WallShearParams};
 use super::pipeline::Control;
 use super::prepare::{
@@ -34,6 +36,11 @@ pub const PREP_WALL_STRESS_TOL: f64 = 0.05;
 /// Slowest wall velocity a force-driven run plans its sample intervals for, as an inertial
 /// number across the gap: V_min = this × (gap/d) √(τ/ρs), τ the imposed shear stress.
 pub const FORCE_DRIVE_MIN_INERTIAL: f64 = 1e-3;
+/// Longest sample interval of a force-driven run, in inertial times d √(ρs/τ): the planned
+/// interval follows the last measured wall speed, and from rest (or the floor speed) it would
+/// span the whole start-up of the flow — several gap strains — in one sample, past any steady
+/// strain. In steady flow the interval from `run.sample_strain` is far shorter.
+pub const FORCE_DRIVE_MAX_INTERVAL_INERTIAL: f64 = 1.0;
 
 /// The wall-shear parameters and the layout of a walled simulation.
 fn wall_setup(sim: &Simulation) -> Result<(WallShearParams, WallLayout), SimError> {
@@ -165,13 +172,20 @@ fn sample_walls(
     for a in 0..3 {
         for b in 0..3 {
             s.stress_contact[a][b] *= ratio;
-            s.stress_kinetic[a][b] *= ratio;
         }
     }
     let all = w.len() as f64;
     let grains = sim.params.particles.count as f64;
     s.coordination *= all / grains;
-    s.granular_temperature *= all / grains;
+    // Fluctuations about the local mean flow, grains only (the lab velocities of the wall cell
+    // hold the shear flow itself, and the wall particles move with the wall).
+    let (t, mvv) = fluctuations(w, lay.bottom_y, top_y(w), sim.params.particles.diameter);
+    s.granular_temperature = t;
+    for a in 0..3 {
+        for b in 0..3 {
+            s.stress_kinetic[a][b] = mvv[a][b] / layer;
+        }
+    }
     s.gap = gap(w, lay);
     s.solid_fraction = w.solid_volume() / (lay.area * s.gap);
     s.cell = [w.cell.l[0], s.gap, w.cell.l[2]];
@@ -262,9 +276,18 @@ impl Simulation {
             )));
         }
         let time_limit = strain * gap0 / floor;
+        let max_interval = match wp.drive {
+            WallDrive::Velocity(_) => f64::INFINITY,
+            WallDrive::Force(f) => {
+                let tau = (f * lay.per_wall as f64 / lay.area).abs();
+                FORCE_DRIVE_MAX_INTERVAL_INERTIAL * d * (rho / tau).sqrt()
+            }
+        };
         let mut run = *self.wall_run.get_or_insert(WallRun { gap0, speed: floor });
         while self.shear_strain < strain && self.shear_time < time_limit {
-            let interval = (sample_strain * gap0 / run.speed).min(time_limit - self.shear_time);
+            let interval = (sample_strain * gap0 / run.speed)
+                .min(max_interval)
+                .min(time_limit - self.shear_time);
             let steps = ((interval / self.dt).round() as u64).max(1);
             let parts = snapshots.clamp(1, steps);
             self.pipe.wall_sums = WallSums::default();
