@@ -121,7 +121,10 @@ fn unlike_linear_pair_restitution_and_series_spring_contact_time() {
         // restitution is off by at most 2ζωΔt (ω = π/t_c), the leapfrog error being far less.
         let zeta = rheocal::sim::contact::normal::damping_ratio(e);
         let bound = 2.0 * zeta * std::f64::consts::PI / t_c * dt;
-        assert!((e_measured - e).abs() < bound, "e = {e}: {e_measured} (bound {bound:e})");
+        assert!(
+            (e_measured - e).abs() < bound,
+            "e = {e}: {e_measured} (bound {bound:e})"
+        );
         let momentum = m[0] * vel[0][0] + m[1] * vel[1][0];
         assert!(momentum.abs() < 1e-12 * m[0] * v, "momentum {momentum:e}");
         let t_contact = steps as f64 * dt;
@@ -149,7 +152,10 @@ fn unlike_hertz_pair_collides_with_the_mixed_e_star() {
         m.materials[0].model = hertz(ea, na);
         m.materials[1].model = hertz(eb, nb);
         m.materials[2].model = hertz(ea, na);
-        let probe = unlike_world(&p, [[2.0 * D, 5.0 * D, 5.0 * D], [2.8 * D, 5.0 * D, 5.0 * D]]);
+        let probe = unlike_world(
+            &p,
+            [[2.0 * D, 5.0 * D, 5.0 * D], [2.8 * D, 5.0 * D, 5.0 * D]],
+        );
         let (m0, m1) = (1.0 / probe.inv_mass[0], 1.0 / probe.inv_mass[1]);
         let m_eff = m0 * m1 / (m0 + m1);
         let r_eff = 0.5 * D * 0.25 * D / (0.75 * D);
@@ -200,14 +206,20 @@ fn sliding_unlike_impact_transfers_the_pair_friction() {
         );
         // The normal impulse is m*(1 + e) vn.
         let j_expect = m0 * m1 / (m0 + m1) * 2.0 * vn;
-        assert!((j_n / j_expect - 1.0).abs() < 1e-3, "J_n {j_n} vs {j_expect}");
+        assert!(
+            (j_n / j_expect - 1.0).abs() < 1e-3,
+            "J_n {j_n} vs {j_expect}"
+        );
     }
 }
 
 #[test]
 fn time_step_follows_the_stiffest_lightest_pair() {
     let p = two_species(binary_linear(1e4, 0.5, 0.5, 0.5, 0.5, 0.05), 1e4, None);
-    let w = unlike_world(&p, [[2.0 * D, 5.0 * D, 5.0 * D], [5.0 * D, 5.0 * D, 5.0 * D]]);
+    let w = unlike_world(
+        &p,
+        [[2.0 * D, 5.0 * D, 5.0 * D], [5.0 * D, 5.0 * D, 5.0 * D]],
+    );
     let m_small = 1.0 / w.inv_mass[1];
     let sim = Simulation::with_world(&p, w).unwrap();
     // The small, light, stiff species against itself: kn 3e4, m* = m_small/2.
@@ -218,7 +230,12 @@ fn time_step_follows_the_stiffest_lightest_pair() {
     let one = binary_linear(1e4, 0.5, 0.5, 0.5, 0.5, 0.05);
     let like = Simulation::with_world(
         &one,
-        pair_world(D, 10.0, RHO, [[2.0 * D, 5.0 * D, 5.0 * D], [5.0 * D, 5.0 * D, 5.0 * D]]),
+        pair_world(
+            D,
+            10.0,
+            RHO,
+            [[2.0 * D, 5.0 * D, 5.0 * D], [5.0 * D, 5.0 * D, 5.0 * D]],
+        ),
     )
     .unwrap();
     assert!(like.collision_time() / sim.collision_time() > 4.0);
@@ -272,8 +289,10 @@ fn a_mixture_of_one_material_runs_bit_for_bit_like_one_species() {
             let mut sim = Simulation::new(p).unwrap();
             sim.prepare().unwrap();
             let mut mu = Vec::new();
-            sim.run_shear(0.2, 0.05, &mut |s| mu.push(s.stress_contact[0][1].to_bits()))
-                .unwrap();
+            sim.run_shear(0.2, 0.05, &mut |s| {
+                mu.push(s.stress_contact[0][1].to_bits())
+            })
+            .unwrap();
             runs.push((bits(sim.world()), mu, sim.timestep().to_bits()));
         }
         assert!(runs[0].0 == runs[1].0, "{name}: states differ");

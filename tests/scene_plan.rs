@@ -151,5 +151,8 @@ fn a_mixture_plan_shows_its_pair_table() {
     assert!((e_star / (5e7 / (2.0 * (1.0 - 0.24f64.powi(2)))) - 1.0).abs() < 1e-14);
     let (code, text, err) = plan(&["examples/scenes/wall_shear_lubricated.toml"]);
     assert_eq!(code, Some(0), "{err}");
-    assert!(text.contains("pair table:") && text.contains("large–lubricant"), "{text}");
+    assert!(
+        text.contains("pair table:") && text.contains("large–lubricant"),
+        "{text}"
+    );
 }

@@ -87,7 +87,11 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         p.estimated_wall_s, p.nominal_particle_steps_per_s
     );
     if let Some(rows) = &p.pairs {
-        let unit = if p.model == "linear" { "kn N/m" } else { "E* Pa" };
+        let unit = if p.model == "linear" {
+            "kn N/m"
+        } else {
+            "E* Pa"
+        };
         println!("pair table:");
         println!(
             "  {:<24} {:>9} {:>9} {:>11} {:>9}",

@@ -26,7 +26,13 @@ pub fn fluctuations(w: &World, bottom: f64, top: f64, bin: f64) -> (f64, [[f64; 
     let mean: Vec<V3> = sum
         .iter()
         .zip(&count)
-        .map(|(s, &c)| if c > 0 { scale(*s, 1.0 / c as f64) } else { [0.0; 3] })
+        .map(|(s, &c)| {
+            if c > 0 {
+                scale(*s, 1.0 / c as f64)
+            } else {
+                [0.0; 3]
+            }
+        })
         .collect();
     let (mut v2, mut n) = (0.0, 0usize);
     let mut mvv = [[0.0; 3]; 3];
@@ -56,7 +62,12 @@ mod tests {
             l: [1.0, 10.0, 1.0],
             offset: 0.0,
         };
-        let pos = vec![[0.1, 1.2, 0.5], [0.6, 1.4, 0.5], [0.1, 2.2, 0.5], [0.6, 2.4, 0.5]];
+        let pos = vec![
+            [0.1, 1.2, 0.5],
+            [0.6, 1.4, 0.5],
+            [0.1, 2.2, 0.5],
+            [0.6, 2.4, 0.5],
+        ];
         let mut w = World::new(cell, pos, vec![0.05; 4], 1000.0);
         for i in 0..4 {
             let y = w.pos[i][1];

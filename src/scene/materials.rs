@@ -31,12 +31,8 @@ fn sets_material(s: &SpeciesConfig) -> bool {
 /// One species' material: its keys over the `[contact]` ones.
 fn material(s: &SpeciesConfig, c: &ContactParams) -> Result<SpeciesMaterial, String> {
     let key = |f: &str| format!("species.{f} (\"{}\")", s.name);
-    let foreign = |k: &str, model: &str| {
-        format!(
-            "{} belongs to contact.model = \"{model}\"",
-            key(k)
-        )
-    };
+    let foreign =
+        |k: &str, model: &str| format!("{} belongs to contact.model = \"{model}\"", key(k));
     let model = match c.model {
         ElasticModel::Linear {
             kn,
@@ -80,10 +76,9 @@ fn material(s: &SpeciesConfig, c: &ContactParams) -> Result<SpeciesMaterial, Str
             }
         }
     };
-    if let (Some(CohesionModel::Jkr { .. }), true) = (
-        c.cohesion.as_ref().map(|co| co.model),
-        model != c.model,
-    ) {
+    if let (Some(CohesionModel::Jkr { .. }), true) =
+        (c.cohesion.as_ref().map(|co| co.model), model != c.model)
+    {
         let k = if s.youngs_modulus.is_some() {
             "youngs_modulus"
         } else {

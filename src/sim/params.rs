@@ -143,7 +143,9 @@ impl ContactParams {
         self.rolling_friction > 0.0
             || self.species.as_ref().is_some_and(|s| {
                 s.materials.iter().any(|m| m.rolling_friction > 0.0)
-                    || s.pairs.iter().any(|p| p.rolling_friction.is_some_and(|r| r > 0.0))
+                    || s.pairs
+                        .iter()
+                        .any(|p| p.rolling_friction.is_some_and(|r| r > 0.0))
             })
     }
 }

@@ -50,11 +50,9 @@ pub fn collision_time(
             let t = match model.normal_unit(a as u8, b as u8) {
                 NormalUnit::Linear(l) => l.collision_time(m_eff),
                 NormalUnit::Hertz(h) if v > 0.0 => h.collision_time(m_eff, r_eff, v),
-                NormalUnit::Hertz(_) => rayleigh_time(params, a, r_min[a]).min(rayleigh_time(
-                    params,
-                    b,
-                    r_min[b],
-                )),
+                NormalUnit::Hertz(_) => {
+                    rayleigh_time(params, a, r_min[a]).min(rayleigh_time(params, b, r_min[b]))
+                }
             };
             t_c = t_c.min(t);
         }

@@ -19,7 +19,6 @@
 //! `FORCE_DRIVE_MAX_INTERVAL_INERTIAL` inertial times long (the start-up from rest).
 
 use super::neighbour::PairList;
-use crate::measure::wall_fluctuations::fluctuations;
 use super::params::{WallDrive, WallLoad, WallShearParams};
 use super::pipeline::Control;
 use super::prepare::{
@@ -29,6 +28,7 @@ use super::prepare::{
 use super::simulation::{PrepReport, Sample, ShearReport, SimError, Simulation};
 use super::walls::{WallControl, WallLayout, WallNormal, WallSums, WALL_SPEED_CAP};
 use super::world::World;
+use crate::measure::wall_fluctuations::fluctuations;
 use std::time::Instant;
 
 /// Relative tolerance on the top wall's mean normal stress that ends a loaded preparation.

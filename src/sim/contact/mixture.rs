@@ -88,17 +88,22 @@ pub fn pair_friction(
         let [x, y] = p.species.map(usize::from);
         (x, y) == (a, b) || (x, y) == (b, a)
     });
-    let mu = entry.and_then(|p| p.friction).unwrap_or_else(|| {
-        mixed(m[a].friction, m[b].friction, geometric)
-    });
-    let mu_r = entry.and_then(|p| p.rolling_friction).unwrap_or_else(|| {
-        mixed(m[a].rolling_friction, m[b].rolling_friction, geometric)
-    });
+    let mu = entry
+        .and_then(|p| p.friction)
+        .unwrap_or_else(|| mixed(m[a].friction, m[b].friction, geometric));
+    let mu_r = entry
+        .and_then(|p| p.rolling_friction)
+        .unwrap_or_else(|| mixed(m[a].rolling_friction, m[b].rolling_friction, geometric));
     (mu, mu_r)
 }
 
 /// The normal unit of the pair (a, b) of linear species.
-pub fn linear_pair(m: &[SpeciesMaterial], a: usize, b: usize, restitution: f64) -> LinearSpringDashpot {
+pub fn linear_pair(
+    m: &[SpeciesMaterial],
+    a: usize,
+    b: usize,
+    restitution: f64,
+) -> LinearSpringDashpot {
     let lin = |k: usize| match m[k].model {
         ElasticModel::Linear {
             kn,
@@ -130,8 +135,7 @@ pub fn hertz_pair(m: &[SpeciesMaterial], a: usize, b: usize, restitution: f64) -
     }
     // Seed 002 eqs. 2.15–2.16 (LIGGGHTS `hertz` mixing of E and ν).
     let e_star = 1.0 / ((1.0 - na * na) / ea + (1.0 - nb * nb) / eb);
-    let g_star =
-        1.0 / (2.0 * (2.0 - na) * (1.0 + na) / ea + 2.0 * (2.0 - nb) * (1.0 + nb) / eb);
+    let g_star = 1.0 / (2.0 * (2.0 - na) * (1.0 + na) / ea + 2.0 * (2.0 - nb) * (1.0 + nb) / eb);
     HertzMindlin::from_effective(e_star, g_star, restitution)
 }
 
@@ -151,7 +155,8 @@ pub fn build<N: NormalLaw, const ROLLING: bool>(
             rolling: RollingResistance { friction: rolling },
         }
     };
-    let table = std::array::from_fn(|k| law((k / MAX_SPECIES).min(n - 1), (k % MAX_SPECIES).min(n - 1)));
+    let table =
+        std::array::from_fn(|k| law((k / MAX_SPECIES).min(n - 1), (k % MAX_SPECIES).min(n - 1)));
     Mixture { table, species: n }
 }
 
