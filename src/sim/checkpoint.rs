@@ -307,7 +307,10 @@ fn by_ids(list: &PairList, w: &World) -> Vec<PairSlot> {
 
 /// The rolling histories of `list` as the checkpoint's records.
 fn rolls(list: &PairList) -> Vec<RollSlot> {
-    list.roll.iter().map(|&torque| RollSlot { torque }).collect()
+    list.roll
+        .iter()
+        .map(|&torque| RollSlot { torque })
+        .collect()
 }
 
 /// Fill `list` with saved slots (pairs by global ids, mapped through `local`) and their

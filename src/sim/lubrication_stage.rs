@@ -301,7 +301,11 @@ fn chunk<const MAXWELL: bool>(
     let mut sums = LubricationTotals::default();
     let lub = &law.lubrication;
     let m = pairs.len();
-    assert_eq!(pairs.roll.len(), m, "the lubrication list keeps the torques");
+    assert_eq!(
+        pairs.roll.len(),
+        m,
+        "the lubrication list keeps the torques"
+    );
     for p in 0..m {
         let (i, j) = (pairs.i[p] as usize, pairs.j[p] as usize);
         let l = w.cell.min_image(sub(w.pos[i], w.pos[j]));
