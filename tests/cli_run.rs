@@ -12,27 +12,16 @@
 //! φ of such flows at I = 0.05 is 0.56–0.60 (GDR MiDi 2004, Φ(I) ≈ Φmax − ΔΦ·I with
 //! Φmax ≈ 0.6): we accept [0.53, 0.62].
 
-use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
+use common::{grains, num, read_json, run, summary, tmp};
 
 const I_IMPOSED: f64 = 0.05;
 const P_IMPOSED: f64 = 1000.0;
 
 fn scene_text() -> String {
-    format!(
-        r#"
-[particles]
-count = 300
-diameter = 1.0e-3
-polydispersity = 0.1
-density = 2500.0
-[contact]
-model = "linear"
-stiffness_ratio = 1.0e4
-restitution = 0.5
-friction = 0.5
-[control]
+    grains(300)
+        + &format!(
+            r#"[control]
 inertial_number = {I_IMPOSED}
 pressure = {P_IMPOSED}
 [run]
@@ -42,32 +31,7 @@ timestep_fraction = 0.05
 sample_strain = 0.01
 seed = 3
 "#
-    )
-}
-
-fn run(scene: &Path, out: &Path) -> (Option<i32>, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .args([
-            "run",
-            scene.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--quiet",
-        ])
-        .output()
-        .unwrap();
-    (
-        o.status.code(),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+        )
 }
 
 #[test]
@@ -76,14 +40,16 @@ fn ci_sized_dense_shear_gives_published_rheology() {
     let scene = dir.join("scene.toml");
     std::fs::write(&scene, scene_text()).unwrap();
     let out = dir.join("out");
-    let (code, stdout, stderr) = run(&scene, &out);
-    assert_eq!(code, Some(0), "stdout {stdout}\nstderr {stderr}");
-    let s: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    let f = |k: &str| {
-        s[k].as_f64()
-            .unwrap_or_else(|| panic!("summary.json lacks {k}: {s:#}"))
-    };
+    let o = run(&scene, &out, &["--quiet"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "stdout {}\nstderr {}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let s = summary(&out);
+    let f = |k: &str| num(&s, k);
     eprintln!(
         "mu = {} ± {}, I = {} ± {}, P = {} ± {}, phi = {} ± {}, Theta = {}, Z = {}, blocks {} of {} strain, {} particle-steps/s",
         f("mu"), f("mu_err"), f("I"), f("I_err"), f("P"), f("P_err"), f("phi"), f("phi_err"), f("Theta"),
@@ -158,9 +124,7 @@ fn ci_sized_dense_shear_gives_published_rheology() {
             "{svg}"
         );
     }
-    let resolved: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("scene.resolved.json")).unwrap())
-            .unwrap();
+    let resolved = read_json(&out.join("scene.resolved.json"));
     assert_eq!(resolved["scene_hash"].as_str(), Some(hash));
 }
 
@@ -173,8 +137,9 @@ fn a_refused_scene_exits_2_before_running() {
         scene_text().replace("restitution = 0.5", "restitution = 1.3"),
     )
     .unwrap();
-    let (code, _, stderr) = run(&scene, &dir.join("out"));
-    assert_eq!(code, Some(2));
+    let o = run(&scene, &dir.join("out"), &["--quiet"]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr.contains("contact.restitution must be in (0, 1], got 1.3"),
         "{stderr}"

@@ -7,18 +7,12 @@
 //! as they were; a damaged newest checkpoint falls back to the previous one (one warning
 //! line), and a run that blows up keeps its last good checkpoint.
 
+mod common;
+use common::{bin, grains, ok, physics, tmp};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::path::Path;
+use std::process::{Output, Stdio};
 use std::time::{Duration, Instant};
-
-/// `count` grains of the scenes here: 1 mm spheres, 10 % polydisperse, linear contacts.
-fn grains(count: usize) -> String {
-    format!(
-        "[particles]\ncount = {count}\ndiameter = 1.0e-3\npolydispersity = 0.1\ndensity = 2500.0\n\
-         [contact]\nmodel = \"linear\"\nstiffness_ratio = 1.0e4\nrestitution = 0.5\nfriction = 0.5\n"
-    )
-}
 
 /// A dense periodic shear at imposed pressure, checkpointed every 0.1 of strain 2.
 fn scene() -> String {
@@ -27,58 +21,14 @@ fn scene() -> String {
            [run]\nstrain = 2.0\nsteady_strain = 0.5\ncheckpoint_strain = 0.1\nseed = 5\n"
 }
 
-/// Summary keys that measure the machine, not the physics.
-const TIMINGS: [&str; 5] = [
-    "wall_s",
-    "prep_wall_s",
-    "particle_steps_per_s",
-    "threads",
-    "scene_file",
-];
 /// Longest wait for the first checkpoint of the killed run.
 const CHECKPOINT_WAIT: Duration = Duration::from_secs(300);
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_rheocal"))
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
+/// `rheocal run SCENE --out OUT --threads THREADS EXTRA...`.
 fn run(scene: &Path, out: &Path, threads: &str, extra: &[&str]) -> Output {
-    bin()
-        .args([
-            "run",
-            scene.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .args(["--threads", threads])
-        .args(extra)
-        .output()
-        .unwrap()
-}
-
-fn physics(out: &Path) -> Value {
-    let mut s: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    for k in TIMINGS {
-        s.as_object_mut().unwrap().remove(k);
-    }
-    s
-}
-
-fn ok(o: &Output) {
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let mut args = vec!["--threads", threads];
+    args.extend_from_slice(extra);
+    common::run(scene, out, &args)
 }
 
 /// Every output file under `out` that does not depend on the machine (all but summary.json,

@@ -4,9 +4,10 @@
 //! two replicates agree on μ and φ within their combined error bars (the error bars must
 //! cover the run-to-run spread, or a fit weighted by them would be overconfident).
 
+mod common;
+use common::{bin, tmp};
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
 const SWEEP: &str = r#"
 [base.particles]
@@ -31,7 +32,7 @@ run.seed = [3, 4]
 "#;
 
 fn sweep(file: &Path, out: &Path, shard: Option<&str>) -> (Option<i32>, String, String) {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_rheocal"));
+    let mut c = bin();
     c.args([
         "sweep",
         file.to_str().unwrap(),
@@ -62,13 +63,6 @@ fn rows(out: &Path) -> Vec<HashMap<String, String>> {
                 .collect()
         })
         .collect()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 #[test]

@@ -4,21 +4,19 @@
 //! resumed from that checkpoint writes the later snapshots and the collections again, byte
 //! for byte as the uninterrupted run did (stale later files removed); a wall-shear run flags
 //! its wall particles; a scene without `[output]` writes no snapshot.
+mod common;
 mod snapshot_support;
 
+use common::{example_scene, run_ok as run, summary, tmp};
 use rheocal::sim::checkpoint::Checkpoint;
-use serde_json::Value;
 use snapshot_support::*;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
 /// `examples/scenes/shear_linear.toml` cut down to 300 spheres at I = 0.1 for 0.8 of strain:
 /// checkpoints every 0.2 (the last at 0.6), snapshots every 0.2 (at 0, 0.2, 0.4, 0.6 with that
 /// checkpoint, and 0.8 at the end).
 fn scene_text() -> String {
-    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/shear_linear.toml");
-    let text = std::fs::read_to_string(example)
-        .unwrap()
+    let text = example_scene("shear_linear.toml")
         .replace("count = 2000", "count = 300")
         .replace("inertial_number = 0.01 ", "inertial_number = 0.1 ")
         .replace("strain = 20.0", "strain = 0.8")
@@ -27,32 +25,6 @@ fn scene_text() -> String {
     format!("{text}\n[output]\nsnapshot_strain = 0.2\n")
 }
 const SNAPSHOTS: usize = 5;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(scene: &Path, out: &Path, extra: &[&str]) -> Output {
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .args([
-            "run",
-            scene.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .args(extra)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    o
-}
-
-fn summary(out: &Path) -> Value {
-    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
-}
 
 /// Name and bytes of every file in `dir` (folders left out), sorted by name.
 fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
@@ -145,13 +117,10 @@ fn a_periodic_run_writes_its_snapshots_and_a_resumed_run_writes_the_same_ones() 
 #[test]
 fn wall_particles_are_flagged_and_a_scene_without_output_writes_no_snapshot() {
     let dir = tmp("cli_snapshots_walls");
-    let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/wall_shear.toml"),
-    )
-    .unwrap()
-    .replace("strain = 6.0", "strain = 0.5")
-    .replace("steady_strain = 2.0", "steady_strain = 0.2")
-    .replace("sample_strain = 0.05", "sample_strain = 0.01");
+    let text = example_scene("wall_shear.toml")
+        .replace("strain = 6.0", "strain = 0.5")
+        .replace("steady_strain = 2.0", "steady_strain = 0.2")
+        .replace("sample_strain = 0.05", "sample_strain = 0.01");
     let plain = dir.join("plain.toml");
     std::fs::write(&plain, &text).unwrap();
     run(&plain, &dir.join("plain"), &["--quiet"]);

@@ -1,23 +1,8 @@
 //! Cohesive scenes end to end: `rheocal plan` reports the Bond number F_c/(P d²) computed
 //! here independently (laws.md §11), and a cohesive scene runs through the engine.
 
-use serde_json::Value;
-use std::process::Command;
-
-fn plan_json(scene: &str) -> Value {
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .args(["plan", scene, "--json"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_str(&String::from_utf8_lossy(&o.stdout)).unwrap()
-}
+mod common;
+use common::plan_json;
 
 #[test]
 fn plan_reports_the_jkr_bond_number() {

@@ -32,12 +32,11 @@
 //! Jop fit μs = 0.351, μ2 = 0.756, I0 = 0.337 (χ²/dof 1.40); φ = φc − a I^β with φc = 0.592,
 //! a = 0.119, β = 0.75 (χ²/dof 2.4); Φmax/(1 + aI): Φmax = 0.5901, a = 0.288 (χ²/dof 10.4).
 
+mod common;
 mod dem_support;
+use common::{fit_points, shear_steady, FitSpec};
 use dem_support::dense_linear;
-use rheocal::measure::{analyse, Grains, Rheology};
-use rheocal::sim::Simulation;
-use rheocal_calibrate::data::Records;
-use rheocal_calibrate::lawfit::{fit_law, LawRequest, Settings};
+use rheocal::measure::Rheology;
 use std::time::Instant;
 
 /// The inertial numbers of the issue, half a decade apart.
@@ -75,19 +74,9 @@ struct Point {
 fn point(inertial: f64, strain: f64) -> Point {
     let mut p = dense_linear(500, 1e4, 1000.0, inertial, 5);
     p.run.threads = 1;
+    p.run.strain = strain;
     let t = Instant::now();
-    let mut sim = Simulation::new(&p).unwrap();
-    sim.prepare().unwrap();
-    let mut samples = Vec::new();
-    sim.run_shear(strain, p.run.sample_strain, &mut |s| {
-        samples.push(s.clone())
-    })
-    .unwrap();
-    let g = Grains {
-        diameter: p.particles.diameter,
-        density: p.particles.density,
-    };
-    let r = analyse(&samples, g, Some(STEADY_STRAIN)).unwrap();
+    let r = shear_steady(&p, STEADY_STRAIN).rheology;
     let wall_s = t.elapsed().as_secs_f64();
     eprintln!(
         "I {:.4e} (imposed {inertial:e}): mu {:.4} ± {:.4}, phi {:.4} ± {:.4}, P {:.0} ± {:.0} Pa, \
@@ -123,13 +112,7 @@ fn fit(
     let i: Vec<f64> = pts.iter().map(|p| p.r.inertial_number.value).collect();
     let v: Vec<f64> = pts.iter().map(|p| pick(&p.r).0).collect();
     let e: Vec<f64> = pts.iter().map(|p| pick(&p.r).1).collect();
-    let err = format!("{y}_err");
-    let rec = Records::from_columns(&[("I", &i), (y, &v), (&err, &e)]);
-    let settings = Settings {
-        profile: false,
-        ..Settings::default()
-    };
-    let rep = fit_law(&rec, &LawRequest::new(law), settings).unwrap();
+    let rep = fit_points(&FitSpec::new(law), ("I", &i), (y, &v, &e));
     let params = rep
         .params
         .iter()

@@ -4,10 +4,9 @@
 //! F = (3/2) π η a² (−u̇)/u ⇒ u(t) = u₀ exp(−2F t/(3π η a²)), to 1 %, at a step where the
 //! explicit dashpot F = ν(h)·vn diverges once the gap falls below (3/2)πηa²Δt/(2m*).
 
+mod common;
 use rheocal::sim::cell::LeesEdwardsCell;
-use rheocal::sim::contact::lubricated_pair::LubricatedNormal;
-use rheocal::sim::contact::lubrication::{Lubrication, TangentialLubrication};
-use rheocal::sim::contact::maxwell::{explicit_dt_limit, MaxwellNormal};
+use rheocal::sim::contact::maxwell::explicit_dt_limit;
 use rheocal::sim::integrate::advance;
 use rheocal::sim::lubrication_stage::LubricationStage;
 use rheocal::sim::world::World;
@@ -39,18 +38,7 @@ fn nu(u: f64) -> f64 {
 /// Run the pair under the constant force; returns (time, fluid gap) after each step, stopping
 /// early if the motion turns non-finite.
 fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
-    let law = LubricatedNormal {
-        lubrication: Lubrication::new(
-            ETA,
-            TangentialLubrication::FrankelAcrivos,
-            true,
-            true,
-            ROUGHNESS,
-            0.5,
-        )
-        .unwrap(),
-        maxwell: MaxwellNormal::new(STIFFNESS).unwrap(),
-    };
+    let law = common::full_lubrication(ETA, ROUGHNESS, STIFFNESS);
     let spring = match scheme {
         NormalLubricationScheme::Maxwell => FORCE / STIFFNESS,
         NormalLubricationScheme::Explicit => 0.0,

@@ -3,8 +3,8 @@
 //! signature, an IHDR of the figure's size, decodable) with each panel's line drawn; every
 //! time-series chart has its PNG too.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
+use common::{example_scene, run_text, tmp};
 
 /// The eight bytes every PNG file starts with (PNG spec §5.2).
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
@@ -28,33 +28,15 @@ fn ihdr_size(bytes: &[u8]) -> (u32, u32) {
 
 #[test]
 fn run_writes_the_profile_figure_as_svg_and_png() {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("plot_profile");
-    std::fs::create_dir_all(&dir).unwrap();
-    let scene = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/wall_shear.toml"),
-    )
-    .unwrap()
-    .replace("strain = 6.0", "strain = 1.5")
-    .replace("steady_strain = 2.0", "steady_strain = 0.5")
-    .replace("sample_strain = 0.05", "sample_strain = 0.02");
+    let scene = example_scene("wall_shear.toml")
+        .replace("strain = 6.0", "strain = 1.5")
+        .replace("steady_strain = 2.0", "steady_strain = 0.5")
+        .replace("sample_strain = 0.05", "sample_strain = 0.02");
     assert!(
         scene.contains("strain = 1.5"),
         "example scene changed shape"
     );
-    let file = dir.join("scene.toml");
-    std::fs::write(&file, scene).unwrap();
-    let out = dir.join("out");
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .args([
-            "run",
-            file.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--quiet",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = run_text(&tmp("plot_profile"), &scene, &[]);
     assert!(out.join("profile.csv").is_file());
     let svg = std::fs::read_to_string(out.join("profile.svg")).unwrap();
     for label in [

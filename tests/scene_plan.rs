@@ -2,27 +2,16 @@
 //! independently here (I = γ̇ d/√(P/ρs), κ = kn/(P d), Hertz κ from E*), its regimes follow
 //! them, and bad input is refused with exit code 2.
 
-use serde_json::Value;
-use std::process::Command;
+mod common;
+use common::plan_json;
 
 fn plan(args: &[&str]) -> (Option<i32>, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .arg("plan")
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
+    let o = common::plan(args);
     (
         o.status.code(),
         String::from_utf8_lossy(&o.stdout).into(),
         String::from_utf8_lossy(&o.stderr).into(),
     )
-}
-
-fn plan_json(scene: &str) -> Value {
-    let (code, out, err) = plan(&[scene, "--json"]);
-    assert_eq!(code, Some(0), "{err}");
-    serde_json::from_str(&out).unwrap()
 }
 
 #[test]

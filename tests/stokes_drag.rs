@@ -12,10 +12,8 @@
 //! kinetic part m v'_x²/V, decaying as e^{−2t/τ}, and the energy the drag takes equals the
 //! peculiar kinetic energy lost.
 
+mod common;
 use rheocal::sim::cell::LeesEdwardsCell;
-use rheocal::sim::contact::lubricated_pair::LubricatedNormal;
-use rheocal::sim::contact::lubrication::{Lubrication, TangentialLubrication};
-use rheocal::sim::contact::maxwell::MaxwellNormal;
 use rheocal::sim::integrate::advance;
 use rheocal::sim::lubrication_stage::{LubricationStage, LubricationTotals};
 use rheocal::sim::stokes_drag::StokesDrag;
@@ -32,18 +30,7 @@ const L: f64 = 20.0 * R;
 const Y0: f64 = 0.75 * L;
 
 fn stage(drag: Option<StokesDrag>) -> LubricationStage {
-    let law = LubricatedNormal {
-        lubrication: Lubrication::new(
-            ETA,
-            TangentialLubrication::FrankelAcrivos,
-            true,
-            true,
-            0.01,
-            0.5,
-        )
-        .unwrap(),
-        maxwell: MaxwellNormal::new(100.0).unwrap(),
-    };
+    let law = common::full_lubrication(ETA, 0.01, 100.0);
     LubricationStage::new(law, NormalLubricationScheme::Maxwell, R, 0.1 * R).with_drag(drag)
 }
 

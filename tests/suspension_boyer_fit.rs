@@ -10,27 +10,21 @@
 //! fitted φm (boyer-phi) and μ1, μ2, I0 (boyer-mu at that φm) against Boyer's 0.585 and
 //! 0.32, 0.7, 0.005, and asserts the fit is identifiable with I0 inside the sampled range.
 
+mod common;
+use common::{example_params, fit_points, shear_steady, FitSpec};
 use rheocal::measure::suspension::suspension_numbers;
-use rheocal::measure::{analyse, Grains, Rheology};
-use rheocal::sim::{ElasticModel, SimParams, Simulation, Target};
-use rheocal_calibrate::data::Records;
-use rheocal_calibrate::lawfit::{fit_law, LawRequest, Settings};
+use rheocal::measure::Rheology;
+use rheocal::sim::{ElasticModel, Target};
 use rheocal_calibrate::report::FitReport;
-use std::path::Path;
 
 /// κ = kn/(P d) of the example scene.
 const STIFFNESS_RATIO: f64 = 1e3;
 /// Shear rate of every point, 1/s.
 const SHEAR_RATE: f64 = 10.0;
 
-fn scene() -> SimParams {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/shear_suspension.toml");
-    rheocal::scene::load(&path).unwrap().params().clone()
-}
-
 /// Steady rheology and measured Iv at imposed viscous number `iv`.
 fn run(iv: f64, count: usize, strain: f64, steady: f64) -> (f64, f64, Rheology) {
-    let mut p = scene();
+    let mut p = example_params("shear_suspension.toml");
     let eta = p.suspension.as_ref().unwrap().lubrication.viscosity;
     let pressure = eta * SHEAR_RATE / iv;
     p.control.shear_rate = SHEAR_RATE;
@@ -41,19 +35,9 @@ fn run(iv: f64, count: usize, strain: f64, steady: f64) -> (f64, f64, Rheology) 
     p.particles.count = count;
     p.run.strain = strain;
     p.run.threads = 1;
-    let mut sim = Simulation::new(&p).unwrap();
-    sim.prepare().unwrap();
-    let mut samples = Vec::new();
-    sim.run_shear(strain, p.run.sample_strain, &mut |s| {
-        samples.push(s.clone())
-    })
-    .unwrap();
-    let g = Grains {
-        diameter: p.particles.diameter,
-        density: p.particles.density,
-    };
-    let r = analyse(&samples, g, Some(steady)).unwrap();
-    let n = suspension_numbers(&r, g, eta);
+    let sheared = shear_steady(&p, steady);
+    let r = sheared.rheology;
+    let n = suspension_numbers(&r, sheared.grains, eta);
     eprintln!(
         "Iv {iv} (P {pressure:.0} Pa): Iv {:.5} ± {:.5}, μ {:.4} ± {:.4}, φ {:.4} ± {:.4}, contact share {:.3}",
         n.viscous_number.value,
@@ -67,25 +51,14 @@ fn run(iv: f64, count: usize, strain: f64, steady: f64) -> (f64, f64, Rheology) 
     (n.viscous_number.value, n.viscous_number.err, r)
 }
 
+/// Fit `law` to (Iv, y ± e) with `fixed` parameters held, profile pass included.
 fn fit(law: &str, y: &str, x: &[f64], v: &[f64], e: &[f64], fixed: &[(&str, f64)]) -> FitReport {
-    let err = format!("{y}_err");
-    let rec = Records::from_columns(&[("Iv", x), (y, v), (&err, e)]);
-    let mut req = LawRequest::new(law);
-    req.fixed = fixed.iter().map(|(k, v)| (k.to_string(), *v)).collect();
-    let rep = fit_law(&rec, &req, Settings::default()).unwrap();
-    for p in &rep.params {
-        eprintln!(
-            "{law}: {} = {:.4} ± {}",
-            p.name,
-            p.value,
-            p.stderr.map_or("held".into(), |s| format!("{s:.4}"))
-        );
-    }
-    eprintln!(
-        "{law}: χ²/dof {:.2} (dof {}), identifiable {}; warnings: {:?}",
-        rep.chi2_dof, rep.dof, rep.identifiable, rep.warnings
-    );
-    rep
+    let spec = FitSpec {
+        fixed,
+        profile: true,
+        ..FitSpec::new(law)
+    };
+    fit_points(&spec, ("Iv", x), (y, v, e))
 }
 
 #[test]

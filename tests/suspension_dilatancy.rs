@@ -19,19 +19,15 @@
 //! CI-sized: 200 spheres, three viscous numbers, strain 3 averaged from 1.5 (4 from 2 at the
 //! highest Iv, which dilates most); the longer runs are `#[ignore]`d.
 
+mod common;
+use common::{example_params, shear_steady};
 use rheocal::measure::suspension::suspension_numbers;
-use rheocal::measure::{analyse, Estimate, Grains};
+use rheocal::measure::Estimate;
 use rheocal::sim::contact::lubrication::TangentialLubrication;
-use rheocal::sim::{SimParams, Simulation, Target};
-use std::path::Path;
+use rheocal::sim::Target;
 
 /// The inertial number I = γ̇ d/√(P/ρs) held at every Iv (seed 000's runs: ≈ 0.3).
 const INERTIAL_NUMBER: f64 = 0.1;
-
-fn scene() -> SimParams {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/shear_suspension.toml");
-    rheocal::scene::load(&path).unwrap().params().clone()
-}
 
 /// Which lubrication terms act.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -44,7 +40,7 @@ enum Terms {
 
 /// Steady (Iv, φ) of one run: `count` spheres, strain `strain` averaged from `steady`.
 fn run(terms: Terms, iv: f64, count: usize, strain: f64, steady: f64) -> (Estimate, Estimate) {
-    let mut p = scene();
+    let mut p = example_params("shear_suspension.toml");
     let s = p.suspension.as_mut().expect("a suspension scene");
     if terms == Terms::NormalOnly {
         s.lubrication.tangential = TangentialLubrication::Off;
@@ -62,19 +58,9 @@ fn run(terms: Terms, iv: f64, count: usize, strain: f64, steady: f64) -> (Estima
     p.particles.count = count;
     p.run.strain = strain;
     p.run.threads = 1;
-    let mut sim = Simulation::new(&p).unwrap();
-    sim.prepare().unwrap();
-    let mut samples = Vec::new();
-    sim.run_shear(strain, p.run.sample_strain, &mut |s| {
-        samples.push(s.clone())
-    })
-    .unwrap();
-    let g = Grains {
-        diameter: p.particles.diameter,
-        density: p.particles.density,
-    };
-    let r = analyse(&samples, g, Some(steady)).unwrap();
-    let n = suspension_numbers(&r, g, eta);
+    let sheared = shear_steady(&p, steady);
+    let r = &sheared.rheology;
+    let n = suspension_numbers(r, sheared.grains, eta);
     eprintln!(
         "{terms:?} Iv {iv} (γ̇ {rate}, η_f {eta:.3}): Iv {:.4} ± {:.4}, φ {:.4} ± {:.4}, μ {:.3} ± {:.3}, St {:.3}, Δt {:.2e} s",
         n.viscous_number.value,
@@ -84,7 +70,7 @@ fn run(terms: Terms, iv: f64, count: usize, strain: f64, steady: f64) -> (Estima
         r.mu.value,
         r.mu.err,
         n.stokes_number,
-        sim.timestep()
+        sheared.sim.timestep()
     );
     (n.viscous_number, r.solid_fraction)
 }

@@ -7,12 +7,13 @@
 //!
 //! CI-sized: 200 spheres; strain 3.5 averaged from 2 at Iv = 0.1, 6 from 3 at Iv = 0.3.
 
+mod common;
+use common::{shear_steady, Sheared};
 use rheocal::measure::suspension::{suspension_numbers, SuspensionNumbers};
-use rheocal::measure::{analyse, Grains, Rheology};
+use rheocal::measure::Rheology;
 use rheocal::sim::{SimParams, Simulation};
 use rheocal_laws::dilatancy::BoyerPhi;
 use rheocal_laws::suspension::BoyerMu;
-use std::path::Path;
 
 /// Relative band on μ around Boyer's μ(Iv): the sheet's table is a fit to experiments on
 /// PMMA/PS spheres whose friction is not the DEM's 0.5; seed 000 reports agreement of its
@@ -22,8 +23,7 @@ const MU_BAND: f64 = 0.2;
 const PHI_BAND: f64 = 0.03;
 
 fn scene() -> SimParams {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/shear_suspension.toml");
-    rheocal::scene::load(&path).unwrap().params().clone()
+    common::example_params("shear_suspension.toml")
 }
 
 /// Run the example scene at viscous number `iv` with `count` spheres; steady rheology from
@@ -40,20 +40,13 @@ fn run(iv: f64, count: usize, strain: f64, steady: f64) -> (Rheology, Suspension
     p.particles.count = count;
     p.run.strain = strain;
     p.run.threads = 1;
-    let mut sim = Simulation::new(&p).unwrap();
-    sim.prepare().unwrap();
+    let Sheared {
+        sim,
+        grains,
+        rheology: r,
+    } = shear_steady(&p, steady);
     assert!(sim.lubricated());
-    let mut samples = Vec::new();
-    sim.run_shear(strain, p.run.sample_strain, &mut |s| {
-        samples.push(s.clone())
-    })
-    .unwrap();
-    let g = Grains {
-        diameter: p.particles.diameter,
-        density: p.particles.density,
-    };
-    let r = analyse(&samples, g, Some(steady)).unwrap();
-    let n = suspension_numbers(&r, g, eta);
+    let n = suspension_numbers(&r, grains, eta);
     (r, n)
 }
 

@@ -17,23 +17,16 @@
 //! then the lubrication's, 1.8 times the contact's at 1e4). The five-point curve of
 //! sweep_suspension_volume.toml is the `#[ignore]`d test.
 
+mod common;
+use common::{example_params, fit_points, shear_steady, FitSpec};
 use rheocal::measure::suspension::suspension_numbers;
-use rheocal::measure::{analyse, Estimate, Grains};
+use rheocal::measure::Estimate;
 use rheocal::sim::stokes_drag::StokesDrag;
-use rheocal::sim::{ElasticModel, SimParams, Simulation, Target};
-use rheocal_calibrate::data::Records;
-use rheocal_calibrate::lawfit::{fit_law, LawRequest, Settings};
+use rheocal::sim::{ElasticModel, Target};
 use rheocal_calibrate::report::FitReport;
-use std::path::Path;
 
 /// Band on the Krieger–Dougherty φm (module doc): the densest φ sampled … RCP of ±20 % spheres.
 const PHI_M_BAND: (f64, f64) = (0.55, 0.66);
-
-fn scene() -> SimParams {
-    let path =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes/shear_suspension_volume.toml");
-    rheocal::scene::load(&path).unwrap().params().clone()
-}
 
 /// Normal spring stiffness of the CI runs, N/m (module doc).
 const CI_STIFFNESS: f64 = 3e3;
@@ -46,7 +39,7 @@ fn run(
     kn: Option<f64>,
     drag: bool,
 ) -> (Estimate, Estimate) {
-    let mut p = scene();
+    let mut p = example_params("shear_suspension_volume.toml");
     if let (Some(k), ElasticModel::Linear { kn, .. }) = (kn, &mut p.contact.model) {
         *kn = k;
     }
@@ -57,19 +50,9 @@ fn run(
     let s = p.suspension.as_mut().expect("a suspension scene");
     let eta = s.lubrication.viscosity;
     s.drag = drag.then_some(StokesDrag { viscosity: eta });
-    let mut sim = Simulation::new(&p).unwrap();
-    sim.prepare().unwrap();
-    let mut samples = Vec::new();
-    sim.run_shear(strain, p.run.sample_strain, &mut |s| {
-        samples.push(s.clone())
-    })
-    .unwrap();
-    let g = Grains {
-        diameter: p.particles.diameter,
-        density: p.particles.density,
-    };
-    let r = analyse(&samples, g, Some(steady)).unwrap();
-    let n = suspension_numbers(&r, g, eta);
+    let sheared = shear_steady(&p, steady);
+    let r = &sheared.rheology;
+    let n = suspension_numbers(r, sheared.grains, eta);
     eprintln!(
         "φ {phi} (drag {drag}): η_s {:.2} ± {:.2}, η_n {:.2} ± {:.2}, μ {:.3}, St {:.3}, Δt {:.2e} s; τ parts contact {:.3}, lub normal {:.3}, lub shear {:.3}",
         n.eta_s.value,
@@ -78,7 +61,7 @@ fn run(
         n.eta_n.err,
         r.mu.value,
         n.stokes_number,
-        sim.timestep(),
+        sheared.sim.timestep(),
         r.tau_contact.value / r.shear_stress.value,
         r.tau_lub_normal.value / r.shear_stress.value,
         r.tau_lub_shear.value / r.shear_stress.value,
@@ -96,30 +79,12 @@ fn fit(
 ) -> FitReport {
     let v: Vec<f64> = eta.iter().map(|e| e.value).collect();
     let e: Vec<f64> = eta.iter().map(|e| e.err).collect();
-    let rec = Records::from_columns(&[("phi", phi), ("eta_s", &v), ("eta_s_err", &e)]);
-    let mut req = LawRequest::new(law);
-    req.freed = free.iter().map(|s| s.to_string()).collect();
-    req.fixed = fixed.iter().map(|(k, v)| (k.to_string(), *v)).collect();
-    let settings = Settings {
-        profile: false,
-        ..Settings::default()
+    let spec = FitSpec {
+        freed: free,
+        fixed,
+        ..FitSpec::new(law)
     };
-    let rep = fit_law(&rec, &req, settings).unwrap();
-    let params: Vec<String> = rep
-        .params
-        .iter()
-        .map(|p| match p.stderr {
-            Some(s) => format!("{} = {:.4} ± {:.4}", p.name, p.value, s),
-            None => format!("{} = {:.4} (held)", p.name, p.value),
-        })
-        .collect();
-    eprintln!(
-        "{law}: {}; χ²/dof {:.2} (dof {})",
-        params.join(", "),
-        rep.chi2_dof,
-        rep.dof
-    );
-    rep
+    fit_points(&spec, ("phi", phi), ("eta_s", &v, &e))
 }
 
 /// η_s rises with φ at every step (by more than twice the error of the difference).

@@ -6,9 +6,10 @@
 //! profile), the creeping zone below a flowing one, and the profile rows read back by
 //! `rheocal fit --law kim-kamrin`.
 
+mod common;
+use common::{bin, grains, num, run_text, summary, tmp};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// Relative slack on top of three error bars: the profile and the wall sum differ in how
 /// they see the same forces (kernel bias near the walls, block error of the error bar).
@@ -16,6 +17,7 @@ const BALANCE_SLACK: f64 = 0.02;
 /// Interior rows: farther than this many mean diameters from the inner wall surfaces (two
 /// kernel widths, where the bounded kernel loses no mass).
 const INTERIOR_DIAMETERS: f64 = 2.0;
+/// Diameter of the test grains (`common::grains`), m.
 const D: f64 = 1.0e-3;
 /// μ(I) of the same grains (friction 0.5, polydispersity 0.1, κ = 1e4, e = 0.5) measured in
 /// the periodic cell: the Jop fit of the full default job, `tests/reference/demo_full.toml`.
@@ -29,38 +31,17 @@ fn mu_periodic(i: f64) -> f64 {
 /// Local μ in the uniformly sheared gap against the periodic cell's μ(I): relative tolerance
 /// (wall cell and periodic cell differ by finite size and by the kernel's smoothing of I).
 const LOCAL_RHEOLOGY_TOLERANCE: f64 = 0.06;
-const RHO: f64 = 2500.0;
 
 /// Run a scene (grains of d = 1 mm, linear contacts, κ = 1e4) with `count` grains and the
 /// sections `body`; return summary.json, the profile.csv rows and the output folder.
 fn run(name: &str, count: usize, body: &str) -> (Value, Vec<Row>, PathBuf) {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("wall_shear")
-        .join(name);
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("scene.toml");
-    let out = dir.join("out");
-    let text = format!(
-        "[particles]\ncount = {count}\ndiameter = {D:e}\npolydispersity = 0.1\ndensity = {RHO}\n\n\
-         [contact]\nmodel = \"linear\"\nstiffness_ratio = 1.0e4\nrestitution = 0.5\nfriction = 0.5\n\n\
-         {body}"
+    let out = run_text(
+        &tmp(&format!("wall_shear/{name}")),
+        &(grains(count) + body),
+        &[],
     );
-    std::fs::write(&file, text).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .args([
-            "run",
-            file.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--quiet",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let summary: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let rows = read_rows(&out.join("profile.csv"));
-    (summary, rows, out)
+    (summary(&out), rows, out)
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -98,11 +79,6 @@ fn read_rows(path: &Path) -> Vec<Row> {
             }
         })
         .collect()
-}
-
-fn num(s: &Value, k: &str) -> f64 {
-    s[k].as_f64()
-        .unwrap_or_else(|| panic!("summary.json lacks {k}"))
 }
 
 /// The rows farther than `INTERIOR_DIAMETERS` from both ends of the gap.
@@ -285,7 +261,7 @@ fn gravity_loads_the_bed_hydrostatically_over_a_creeping_zone_that_kim_kamrin_re
         );
     }
     // The profile rows are records `rheocal fit --law kim-kamrin` reads (I, Theta → mu).
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
+    let o = bin()
         .args([
             "fit",
             out.join("profile.csv").to_str().unwrap(),

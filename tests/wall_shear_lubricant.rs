@@ -11,9 +11,8 @@
 //! of glued 2d spheres, gap 8d, P = 10 Pa, f = 1.8e-5 N per top-wall particle (τ/P ≈ 0.52),
 //! Hertz–Mindlin E = 50 MPa, ν = 0.24, e = 0.88, μ = 0.5, μr = 0.01 (seed 002 table 2.1).
 
-use serde_json::Value;
-use std::path::Path;
-use std::process::Command;
+mod common;
+use common::{large_and_lubricant, run_text, summary, tmp};
 
 /// SJKR energy density between large grains, J/m³ (Bond number ≈ 2 at P = 10 Pa).
 const COHESION: f64 = 2.0e5;
@@ -43,22 +42,9 @@ fn scene(n: f64, s: f64, cohesive: bool, r: Run) -> String {
     } else {
         String::new()
     };
+    let particles = large_and_lubricant(300, "friction = 0.05\n");
     format!(
-        r#"[particles]
-count = 300
-diameter = 1.0e-3
-density = 2500.0
-
-[[species]]
-name = "large"
-diameter = 1.0e-3
-polydispersity = 0.1
-
-[[species]]
-name = "lubricant"
-polydispersity = 0.05
-friction = 0.05
-
+        r#"{particles}
 [mixture]
 number_ratio = {n:?}
 size_ratio = {s:?}
@@ -98,26 +84,8 @@ threads = 1
 
 /// Granular flux and its block-averaging error, m³/s, and the wall velocity, m/s.
 fn flux(name: &str, text: &str) -> (f64, f64, f64) {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("wall_shear_lubricant")
-        .join(name);
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("scene.toml");
-    let out = dir.join("out");
-    std::fs::write(&file, text).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .args([
-            "run",
-            file.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--quiet",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let s: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let out = run_text(&tmp(&format!("wall_shear_lubricant/{name}")), text, &[]);
+    let s = summary(&out);
     let f = |k: &str| s[k].as_f64().unwrap_or_else(|| panic!("{name}: no {k}"));
     (
         f("granular_flux"),

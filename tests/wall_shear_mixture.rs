@@ -3,34 +3,16 @@
 //! the species counts the ratio asks for, and the distribution of small neighbours around
 //! large particles (fig. 4.5), whose mean grows with the number ratio.
 
+mod common;
+use common::{large_and_lubricant, read_json, run_text, tmp};
 use serde_json::Value;
-use std::path::Path;
-use std::process::Command;
 
 /// Run a bidisperse wall-shear scene at number ratio `n`; (summary, resolved params,
 /// small_neighbours.csv rows (k, count)).
 fn run(name: &str, n: f64) -> (Value, Value, Vec<(usize, u64)>) {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("wall_shear_mixture")
-        .join(name);
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("scene.toml");
-    let out = dir.join("out");
+    let particles = large_and_lubricant(500, "");
     let text = format!(
-        r#"[particles]
-count = 500
-diameter = 1.0e-3
-density = 2500.0
-
-[[species]]
-name = "large"
-diameter = 1.0e-3
-polydispersity = 0.1
-
-[[species]]
-name = "lubricant"
-polydispersity = 0.05
-
+        r#"{particles}
 [mixture]
 number_ratio = {n}
 size_ratio = 0.5
@@ -71,21 +53,10 @@ seed = 11
 threads = 1
 "#
     );
-    std::fs::write(&file, text).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-        .args([
-            "run",
-            file.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--quiet",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = run_text(&tmp(&format!("wall_shear_mixture/{name}")), &text, &[]);
+    let summary = common::summary(&out);
+    let resolved = read_json(&out.join("scene.resolved.json"));
     let read = |f: &str| std::fs::read_to_string(out.join(f)).unwrap();
-    let summary: Value = serde_json::from_str(&read("summary.json")).unwrap();
-    let resolved: Value = serde_json::from_str(&read("scene.resolved.json")).unwrap();
     let hist = read("small_neighbours.csv")
         .lines()
         .filter(|l| !l.starts_with('#') && !l.starts_with('k'))
