@@ -110,7 +110,8 @@ const CI: Run = Run {
 #[test]
 fn a_coarse_lubricant_lowers_the_flux_of_cohesive_grains() {
     // Measured in this reduced run (load ~13 on 2 cores): dry 9.36e-7 ± 0.27e-7 m³/s,
-    // cohesive 8.74e-7 ± 0.55e-7, lubricated (s = 0.5, n = 1) 5.64e-7 ± 0.35e-7. The start-up
+    // cohesive 8.74e-7 ± 0.55e-7, lubricated (s = 0.5, n = 1) 5.03e-7 ± 0.30e-7 (5.64e-7 ± 0.35e-7
+    // before the fine-level re-sort of `neighbour_levels` changed its trajectory). The start-up
     // from rest is not over by strain 0.7, and the cohesion effect (−20 %, > 10σ in the long
     // runs of `flux_against_the_number_ratio`) is resolved here at ~1σ only.
     let dry = flux("dry", &scene(0.0, 0.5, false, CI));

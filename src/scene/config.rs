@@ -229,6 +229,9 @@ pub struct CellConfig {
     pub wall_particle_diameter: Option<f64>,
     /// wall-shear: centre spacing of the wall particles, m (default their diameter).
     pub wall_spacing: Option<f64>,
+    /// wall-shear: diameter of a fine backing layer of glued particles behind the wall
+    /// particles, m, that grains passing the wall lattice cannot cross (default none).
+    pub backing_diameter: Option<f64>,
     /// wall-shear: edges Lx, Lz in mean diameters (default [10, 10]).
     pub size_xz: Option<[f64; 2]>,
 }

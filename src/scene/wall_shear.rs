@@ -41,7 +41,7 @@ pub struct ProfileSettings {
 }
 
 /// The keys that belong to the wall-shear cell, as (key path, given).
-fn wall_keys(cfg: &SceneConfig) -> [(&'static str, bool); 7] {
+fn wall_keys(cfg: &SceneConfig) -> [(&'static str, bool); 8] {
     let (c, k) = (&cfg.cell, &cfg.control);
     [
         ("cell.gap", c.gap.is_some()),
@@ -50,6 +50,7 @@ fn wall_keys(cfg: &SceneConfig) -> [(&'static str, bool); 7] {
             c.wall_particle_diameter.is_some(),
         ),
         ("cell.wall_spacing", c.wall_spacing.is_some()),
+        ("cell.backing_diameter", c.backing_diameter.is_some()),
         ("cell.size_xz", c.size_xz.is_some()),
         ("control.wall_velocity", k.wall_velocity.is_some()),
         ("control.wall_force", k.wall_force.is_some()),
@@ -141,21 +142,6 @@ pub fn resolve(
             "cell.wall_spacing = {s} m is below cell.wall_particle_diameter = {dw} m (glued wall particles must not overlap)"
         ));
     }
-    // A triangular lattice hole admits a sphere of diameter 2 (s/√3 − D/2).
-    let hole = 2.0 * (s / 3f64.sqrt() - 0.5 * dw);
-    let d_min = if p.species.is_empty() {
-        d * (1.0 - p.polydispersity)
-    } else {
-        p.species
-            .iter()
-            .map(|s| s.diameter * (1.0 - s.polydispersity))
-            .fold(f64::INFINITY, f64::min)
-    };
-    if hole >= d_min {
-        return Err(format!(
-            "cell.wall_spacing = {s} m leaves holes in the wall lattice that grains of diameter {d_min:.3e} m fall through (hole {hole:.3e} m); lower the spacing towards the wall particle diameter"
-        ));
-    }
     let size = c.size_xz.unwrap_or(DEFAULT_SIZE_XZ);
     let smallest = MIN_SIZE_XZ_DIAMETERS * dw.max(d * (1.0 + p.polydispersity)) / d;
     for (i, v) in size.iter().enumerate() {
@@ -186,6 +172,11 @@ pub fn resolve(
         drive,
         load,
         gravity,
+        backing_diameter: None,
+    };
+    let wp = WallShearParams {
+        backing_diameter: holding_backing(c.backing_diameter, &wp, p)?,
+        ..wp
     };
     let (nx, nz) = crate::sim::walls::lattice_counts(&wp);
     let area = nx as f64 * s * nz as f64 * 0.5 * 3f64.sqrt() * s;
@@ -218,6 +209,53 @@ pub fn resolve(
             pressure_gain: crate::sim::barostat::DEFAULT_PRESSURE_GAIN,
         },
     ))
+}
+
+/// Smallest grain diameter of the scene, m.
+fn smallest_grain(p: &ParticleParams) -> f64 {
+    if p.species.is_empty() {
+        p.diameter * (1.0 - p.polydispersity)
+    } else {
+        p.species
+            .iter()
+            .map(|s| s.diameter * (1.0 - s.polydispersity))
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// `cell.backing_diameter` checked: without it the wall lattice must hold every grain; with
+/// it the backing lattice must (finer than the wall particles, holes below the smallest grain).
+fn holding_backing(
+    backing: Option<f64>,
+    wp: &WallShearParams,
+    p: &ParticleParams,
+) -> Result<Option<f64>, String> {
+    let (s, dw) = (wp.wall_spacing, wp.wall_diameter);
+    let d_min = smallest_grain(p);
+    let Some(db) = backing else {
+        // A triangular lattice hole admits a sphere of diameter 2 (s/√3 − D/2).
+        let hole = 2.0 * (s / 3f64.sqrt() - 0.5 * dw);
+        if hole >= d_min {
+            return Err(format!(
+                "cell.wall_spacing = {s} m leaves holes in the wall lattice that grains of diameter {d_min:.3e} m fall through (hole {hole:.3e} m); lower the spacing towards the wall particle diameter, or give cell.backing_diameter"
+            ));
+        }
+        return Ok(None);
+    };
+    let db = check("cell.backing_diameter", db, Range::POSITIVE)?;
+    if db >= dw {
+        return Err(format!(
+            "cell.backing_diameter = {db} m is not below cell.wall_particle_diameter = {dw} m (the backing is the fine layer behind the wall particles)"
+        ));
+    }
+    let hole = crate::sim::walls::backing_hole(wp, db);
+    if hole >= d_min {
+        return Err(format!(
+            "cell.backing_diameter = {db} m leaves holes in the backing lattice that grains of diameter {d_min:.3e} m pass (hole {hole:.3e} m); lower it below about {:.3e} m",
+            d_min / (2.0 / 3f64.sqrt() - 1.0)
+        ));
+    }
+    Ok(Some(db))
 }
 
 /// `[profiles]` into the run's settings (`None` when the scene has no `[profiles]`).

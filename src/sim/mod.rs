@@ -20,6 +20,7 @@ pub mod integrate;
 pub mod loads;
 pub mod lubrication_stage;
 pub mod neighbour;
+pub mod neighbour_levels;
 pub mod packing;
 pub mod params;
 pub mod pipeline;

@@ -18,6 +18,7 @@
 
 use super::cell::{wrap_coord, LeesEdwardsCell};
 use super::loads::ParticleLoads;
+use super::neighbour_levels::{self as levels, LevelGrids};
 use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
@@ -104,6 +105,8 @@ pub struct PairList {
     carried: Vec<Carried>,
     /// `carried` already holds the renamed history of a re-sort.
     renamed: bool,
+    /// Hierarchical cells for wide size ratios and walls (`neighbour_levels`).
+    pub(super) levels: LevelGrids,
 }
 
 /// Mutable views of the per-pair arrays over one range of pairs (what a kernel task owns);
@@ -173,11 +176,11 @@ impl<'a> PairsMut<'a> {
     }
 }
 
-/// The linked-cell grid of a build.
-#[derive(Clone, Copy, Debug)]
-struct Grid {
-    n: [usize; 3],
-    w: V3,
+/// The linked-cell grid of a build (also one level of `neighbour_levels`).
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Grid {
+    pub(super) n: [usize; 3],
+    pub(super) w: V3,
 }
 
 impl Grid {
@@ -194,14 +197,14 @@ impl Grid {
         Some(Grid { n, w })
     }
     #[inline(always)]
-    fn coord(&self, x: f64, a: usize) -> usize {
+    pub(super) fn coord(&self, x: f64, a: usize) -> usize {
         ((x / self.w[a]) as usize).min(self.n[a] - 1)
     }
     #[inline(always)]
-    fn index(&self, c: [usize; 3]) -> usize {
+    pub(super) fn index(&self, c: [usize; 3]) -> usize {
         c[0] + self.n[0] * (c[1] + self.n[1] * c[2])
     }
-    fn of(&self, p: V3) -> usize {
+    pub(super) fn of(&self, p: V3) -> usize {
         self.index([
             self.coord(p[0], 0),
             self.coord(p[1], 1),
@@ -229,12 +232,17 @@ impl PairList {
     /// Call `build` right after.
     pub fn resort(&mut self, w: &mut World) {
         let n = w.len();
-        let grid = match Grid::new(&w.cell, self.reach(w)) {
-            Some(g) => g,
+        let order: Vec<u32> = match Grid::new(&w.cell, self.reach(w)) {
+            Some(grid) => {
+                self.bin(w, &grid);
+                self.cell_items.clone()
+            }
+            None if levels::grains_span_levels(w) => {
+                self.levels.bin(w, self.skin);
+                self.levels.fine_order(w)
+            }
             None => return,
         };
-        self.bin(w, &grid);
-        let order: Vec<u32> = self.cell_items.clone();
         let mut rank = vec![0u32; n];
         for (new, &old) in order.iter().enumerate() {
             rank[old as usize] = new as u32;
@@ -251,6 +259,55 @@ impl PairList {
             self.collect_carried(None);
         }
         self.renamed = false;
+        let n = w.len();
+        if levels::applies(w) {
+            self.build_levels(w);
+        } else {
+            self.build_cells(w);
+        }
+        self.clear_history();
+        self.merge_carried();
+        self.transpose(n);
+        self.builds += 1;
+    }
+
+    /// The rows from the hierarchical cells (`neighbour_levels`), in chunks of particles.
+    fn build_levels(&mut self, w: &World) {
+        let n = w.len();
+        self.levels.bin(w, self.skin);
+        let (levels, skin) = (&self.levels, self.skin);
+        let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(SEARCH_MIN_LEN))
+            .into_par_iter()
+            .map(|c| {
+                let mut js = Vec::new();
+                let mut ends = Vec::with_capacity(SEARCH_MIN_LEN);
+                for i in c * SEARCH_MIN_LEN..((c + 1) * SEARCH_MIN_LEN).min(n) {
+                    let start = js.len();
+                    levels.search(w, i, skin, &mut js);
+                    js[start..].sort_unstable();
+                    ends.push(js.len() as u32);
+                }
+                (js, ends)
+            })
+            .collect();
+        self.row_start.clear();
+        self.row_start.push(0);
+        self.i.clear();
+        self.j.clear();
+        let mut i = 0u32;
+        for (js, ends) in &chunks {
+            let base = self.j.len() as u32;
+            self.j.extend_from_slice(js);
+            for &e in ends {
+                self.i.resize((base + e) as usize, i);
+                self.row_start.push(base + e);
+                i += 1;
+            }
+        }
+    }
+
+    /// The rows from the single linked-cell grid of edge 2 R_max + skin.
+    fn build_cells(&mut self, w: &World) {
         let n = w.len();
         let reach = self.reach(w);
         let grid = Grid::new(&w.cell, reach);
@@ -294,10 +351,6 @@ impl PairList {
             self.i.resize(self.j.len(), i as u32);
             self.row_start.push(self.j.len() as u32);
         }
-        self.clear_history();
-        self.merge_carried();
-        self.transpose(n);
-        self.builds += 1;
     }
 
     /// Counting sort of the particles into cells: `cell_items[cell_start[c]..cell_start[c+1]]`.
@@ -472,7 +525,7 @@ impl PairList {
 
 /// Is j a neighbour of i (i < j within Ri + Rj + skin, minimum image)?
 #[inline(always)]
-fn listed(w: &World, i: usize, j: usize, skin: f64) -> bool {
+pub(super) fn listed(w: &World, i: usize, j: usize, skin: f64) -> bool {
     let d = w.cell.min_image(sub(w.pos[i], w.pos[j]));
     let reach = w.radius[i] + w.radius[j] + skin;
     norm2(d) < reach * reach

@@ -198,6 +198,10 @@ pub struct WallShearParams {
     pub wall_diameter: f64,
     /// Centre distance of neighbouring wall particles in their triangular lattice, m.
     pub wall_spacing: f64,
+    /// Diameter of the fine backing layer behind each wall (`walls::backing`), m; none when
+    /// the wall lattice alone holds every grain.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub backing_diameter: Option<f64>,
     pub drive: WallDrive,
     pub load: WallLoad,
     /// Body acceleration of the grains, m/s² (zero for none).

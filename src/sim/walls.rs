@@ -1,7 +1,10 @@
 //! The wall-driven planar shear cell: geometry and the top wall's rigid-body drive.
 //!
 //! Two walls normal to y, each a triangular lattice of glued spheres (diameter D, centre
-//! spacing s ≥ D; seed 002 used D = 2d), periodic in x and z. The bottom wall is at rest; the
+//! spacing s ≥ D; seed 002 used D = 2d), periodic in x and z, optionally backed by a fine
+//! lattice of glued spheres (`cell.backing_diameter`) that grains small enough to pass the
+//! coarse lattice cannot cross (a flat plate behind glued beads, in particles: no other
+//! contact type is needed; wall particles are never paired with each other). The bottom wall is at rest; the
 //! top wall moves as one rigid body: along x at an imposed velocity, or under an imposed force
 //! f per wall particle (M dVx/dt = N f + Fx, seed 002's "constant torque"); along y at a fixed
 //! gap, or under the normal load P (M dVy/dt = Fy − P A, speed capped at `WALL_SPEED_CAP`
@@ -68,6 +71,46 @@ fn lattice(nx: usize, nz: usize, s: f64, row: f64, y: f64) -> Vec<V3> {
     p
 }
 
+/// The lattice of the fine backing layer over the wall's edges: (nx, nz, x spacing, row
+/// spacing), the spacings as close to the backing diameter D_b as whole, even-rowed
+/// lattices allow (never below: the glued backing particles do not overlap each other).
+pub fn backing_lattice(wp: &WallShearParams, db: f64) -> (usize, usize, f64, f64) {
+    let (nx, nz) = lattice_counts(wp);
+    let s = wp.wall_spacing;
+    let (lx, lz) = (nx as f64 * s, nz as f64 * 0.5 * 3f64.sqrt() * s);
+    let bx = ((lx / db).floor() as usize).max(1);
+    let sx = lx / bx as f64;
+    let bz = (2 * ((lz / (3f64.sqrt() * sx)).floor() as usize)).max(2);
+    (bx, bz, sx, lz / bz as f64)
+}
+
+/// Diameter of the largest sphere that passes a hole of the backing lattice: the circle
+/// tangent to the three particles of a lattice triangle (base sx, height row), concentric
+/// with its circumcircle, 2 (R_c − D_b/2) with R_c = (sx²/4 + row²) / (2 row).
+pub fn backing_hole(wp: &WallShearParams, db: f64) -> f64 {
+    let (_, _, sx, row) = backing_lattice(wp, db);
+    let rc = (0.25 * sx * sx + row * row) / (2.0 * row);
+    2.0 * (rc - 0.5 * db)
+}
+
+/// Height of the backing layer's centre plane above the wall lattice's centre plane (towards
+/// the grains), m. Its top touches the lowest point of the smallest grain the lattice holds,
+/// resting in a lattice hole on three wall particles (centre √((R_w + r)² − s²/3) above
+/// the plane): the layer fills the crevices only grains that pass the lattice could reach,
+/// and leaves every contact of the held grains with the rough wall as it was.
+pub fn backing_height(wp: &WallShearParams, db: f64, grain_radii: &[f64]) -> f64 {
+    let (rw, s) = (0.5 * wp.wall_diameter, wp.wall_spacing);
+    // The lattice hole admits spheres of radius up to s/√3 − R_w.
+    let hole_r = s / 3f64.sqrt() - rw;
+    let held = grain_radii
+        .iter()
+        .cloned()
+        .filter(|&r| r > hole_r)
+        .fold(f64::INFINITY, f64::min);
+    let r = if held.is_finite() { held } else { hole_r };
+    ((rw + r).powi(2) - s * s / 3.0).max(0.0).sqrt() - r - 0.5 * db
+}
+
 /// Whole lattice cells along x and z (an even number of rows, so the stagger is periodic).
 pub fn lattice_counts(wp: &WallShearParams) -> (usize, usize) {
     let s = wp.wall_spacing;
@@ -106,18 +149,31 @@ pub fn insert_between_walls(
     let lo = bottom_y + 0.5 * dw + r_max;
     let hi = top_y - 0.5 * dw - r_max;
     let mut pos = place_between(&mut rng, &radius, &cell, [lo, hi])?;
-    let bottom = lattice(nx, nz, s, row, bottom_y);
-    let top = lattice(nx, nz, s, row, top_y);
+    let mut bottom = lattice(nx, nz, s, row, bottom_y);
+    let mut top = lattice(nx, nz, s, row, top_y);
     let per_wall = bottom.len();
+    let mut wall_r = vec![0.5 * dw; per_wall];
+    let mut backing_mass = 0.0;
+    if let Some(db) = wp.backing_diameter {
+        // Glued behind (and into the crevices of) each wall lattice, see `backing_height`;
+        // the backing particles belong to their wall's rigid body.
+        let h = backing_height(wp, db, &radius);
+        let (bx, bz, sx, brow) = backing_lattice(wp, db);
+        bottom.extend(lattice(bx, bz, sx, brow, bottom_y + h));
+        top.extend(lattice(bx, bz, sx, brow, top_y - h));
+        wall_r.resize(bottom.len(), 0.5 * db);
+        backing_mass =
+            p.particles.density * std::f64::consts::PI / 6.0 * db.powi(3) * (bx * bz) as f64;
+    }
     let mut kind = vec![GRAIN; pos.len()];
     // Wall particles get a species of their own past the grains' (so a cohesion pair table
     // leaves them dry); with one species they share the grains' (cohesion between all pairs).
     let wall_species = p.particles.species.len() as u8;
-    species.resize(pos.len() + 2 * bottom.len(), wall_species);
+    species.resize(pos.len() + bottom.len() + top.len(), wall_species);
     let mut all_r = radius;
     for (k, w) in [(BOTTOM_WALL, bottom), (TOP_WALL, top)] {
         kind.extend(std::iter::repeat_n(k, w.len()));
-        all_r.extend(std::iter::repeat_n(0.5 * dw, w.len()));
+        all_r.extend_from_slice(&wall_r);
         pos.extend(w);
     }
     let rho = p.particles.density;
@@ -145,7 +201,7 @@ pub fn insert_between_walls(
             diameter: dw,
             per_wall,
             area: lx * lz,
-            top_mass: m_wall * per_wall as f64,
+            top_mass: m_wall * per_wall as f64 + backing_mass,
             size_xz: [lx, lz],
             grain_mass,
         },
