@@ -3,6 +3,8 @@
 //! strong gravity (5 g) towards the bottom wall the fine grains settle into the wall's crevices
 //! and none crosses the backing; the top wall's backing is its mirror image.
 
+mod common;
+use common::large_and_lubricant;
 use rheocal::sim::world::{BOTTOM_WALL, GRAIN};
 use rheocal::sim::Simulation;
 use std::path::Path;
@@ -13,22 +15,9 @@ const BACKING: f64 = 0.25e-3;
 
 fn scene(backing: Option<f64>) -> String {
     let backing = backing.map_or(String::new(), |b| format!("backing_diameter = {b:e}\n"));
+    let grains = large_and_lubricant(410, "friction = 0.05");
     format!(
-        r#"[particles]
-count = 410
-diameter = {D:e}
-density = 2500.0
-
-[[species]]
-name = "large"
-diameter = {D:e}
-polydispersity = 0.1
-
-[[species]]
-name = "lubricant"
-polydispersity = 0.05
-friction = 0.05
-
+        r#"{grains}
 [mixture]
 number_ratio = 40.0
 size_ratio = 0.05
