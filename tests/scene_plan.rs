@@ -145,3 +145,74 @@ fn a_mixture_plan_shows_its_pair_table() {
         "{text}"
     );
 }
+
+/// A force-driven wall cell of 1 mm grains (ρs = 2500) between walls of 2 mm particles at
+/// 2 mm spacing, 8d × 8d: 4 × 4 wall particles over A = 8 mm × 4√3 mm, P = 100 Pa.
+fn force_scene(f: f64) -> std::path::PathBuf {
+    let file = common::tmp("scene_plan_force").join("force.toml");
+    let text = common::grains(300)
+        + &format!(
+            "[cell]\nkind = \"wall-shear\"\nwall_particle_diameter = 2.0e-3\nsize_xz = [8.0, 8.0]\ngap = 10.0\n\n\
+             [control]\nwall_force = {f:e}\npressure = 100.0\n\n[run]\nstrain = 4.0\nseed = 1\n"
+        );
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
+/// The JSON plan of `force_scene(f)`.
+fn force_driven(f: f64) -> serde_json::Value {
+    plan_json(force_scene(f).to_str().unwrap())
+}
+
+#[test]
+fn a_force_driven_wall_plan_estimates_its_shear_rate_from_the_wall_stress() {
+    let area = 8e-3 * 4.0 * 3f64.sqrt() * 1e-3;
+    // τ/P = 0.45: f = 0.45 P A / 16 (I ≈ 0.1 on the glass-bead μ(I)).
+    let f = 0.45 * 100.0 * area / 16.0;
+    let p = force_driven(f);
+    assert!(p["inertial_number"].is_null(), "no imposed I: {p:#}");
+    let e = &p["wall_force_estimate"];
+    let num = |k: &str| e[k].as_f64().unwrap_or_else(|| panic!("no {k}: {e:#}"));
+    assert!((num("wall_shear_stress") / 45.0 - 1.0).abs() < 1e-12);
+    assert!((num("stress_ratio") - 0.45).abs() < 1e-12);
+    // Jop μ(I) with the glass-bead constants gives back τ/P at the estimated I.
+    let (ms, m2, i0) = (0.38186287, 0.64346838, 0.279);
+    let i = num("inertial_number");
+    assert!(
+        (ms + (m2 - ms) * i / (i0 + i) - 0.45).abs() < 1e-12,
+        "I = {i}"
+    );
+    let rate = i * (100.0f64 / 2500.0).sqrt() / 1e-3;
+    assert!((num("shear_rate") / rate - 1.0).abs() < 1e-12);
+    assert!((num("wall_velocity") / (rate * 10e-3) - 1.0).abs() < 1e-12);
+    assert!(e["basis"].as_str().unwrap().contains("estimate"));
+    // The step count follows the estimated rate, and the regime is the dense inertial one.
+    let steps = 4.0 / (rate * p["timestep"].as_f64().unwrap());
+    assert!((p["shear_steps"].as_f64().unwrap() / steps - 1.0).abs() < 1e-12);
+    let physics = p["physics"].to_string();
+    assert!(
+        physics.contains("flow regime (estimate") && physics.contains("dense inertial"),
+        "{physics}"
+    );
+    assert!(!physics.contains("quasi-static"), "{physics}");
+
+    // Below μs the estimate says the cell creeps; at μ2 and above it says no steady flow.
+    let creep = force_driven(0.3 / 0.45 * f);
+    assert_eq!(creep["wall_force_estimate"]["inertial_number"], 0.0);
+    assert!(creep["physics"].to_string().contains("below μs"));
+    let runaway = force_driven(0.7 / 0.45 * f);
+    assert!(runaway["wall_force_estimate"]["inertial_number"].is_null());
+    assert!(runaway["shear_steps"].is_null());
+    assert!(runaway["physics"]
+        .to_string()
+        .contains("keeps accelerating"));
+
+    // The text plan labels the figure an estimate.
+    let file = force_scene(f);
+    let (code, text, err) = plan(&[file.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        text.contains("I (estimate)") && text.contains("shear rate ≈"),
+        "{text}"
+    );
+}

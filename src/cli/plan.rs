@@ -42,22 +42,44 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         p.particles, p.model
     );
     println!(
-        "  control              {}, shear rate {:.4e} 1/s",
+        "  control              {}, {}",
         match (p.pressure, p.solid_fraction) {
             (Some(pr), _) => format!("imposed σyy = {pr:e} Pa"),
             (_, Some(phi)) => format!("imposed φ = {phi}"),
             _ => String::new(),
         },
-        p.shear_rate
+        if p.wall_force_estimate.is_some() || p.shear_rate == 0.0 {
+            "shear rate not imposed (force-driven wall)".to_string()
+        } else {
+            format!("shear rate {:.4e} 1/s", p.shear_rate)
+        }
     );
-    println!(
-        "  I = γ̇ d/√(P/ρs)      {}",
-        opt(
-            p.inertial_number,
-            |i| format!("{i:.4e}"),
-            "set by the measured P"
-        )
-    );
+    match &p.wall_force_estimate {
+        Some(e) => {
+            println!(
+                "  wall force           {:e} N per wall particle: τ = {:.4e} Pa, τ/P = {:.4}",
+                e.wall_force, e.wall_shear_stress, e.stress_ratio
+            );
+            println!(
+                "  I (estimate)         {}",
+                match (e.inertial_number, e.shear_rate, e.wall_velocity) {
+                    (Some(i), Some(g), Some(u)) if i > 0.0 =>
+                        format!("{i:.4e}: shear rate ≈ {g:.4e} 1/s, wall velocity ≈ {u:.4e} m/s"),
+                    (Some(_), _, _) => "0: τ/P below μs, the cell creeps or stops".to_string(),
+                    _ => "none: τ/P at or above μ2, no steady flow".to_string(),
+                }
+            );
+            println!("                       ({})", e.basis);
+        }
+        None => println!(
+            "  I = γ̇ d/√(P/ρs)      {}",
+            opt(
+                p.inertial_number,
+                |i| format!("{i:.4e}"),
+                "set by the measured P"
+            )
+        ),
+    }
     println!(
         "  κ = kn/(P d)         {}",
         opt(
@@ -78,14 +100,18 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         "  strain               {} (averaging from {}), ~{} strain per block (guess), ~{:.0} blocks",
         p.strain, p.steady_strain, p.block_strain, p.expected_blocks
     );
-    println!(
-        "  shear steps          {:.3e} (plus preparation)",
-        p.shear_steps
-    );
-    println!(
-        "  estimated wall time  {:.3e} s at a nominal {:.1e} particle-steps/s",
-        p.estimated_wall_s, p.nominal_particle_steps_per_s
-    );
+    if p.shear_steps.is_finite() {
+        println!(
+            "  shear steps          {:.3e} (plus preparation)",
+            p.shear_steps
+        );
+        println!(
+            "  estimated wall time  {:.3e} s at a nominal {:.1e} particle-steps/s",
+            p.estimated_wall_s, p.nominal_particle_steps_per_s
+        );
+    } else {
+        println!("  shear steps          unknown (no steady shear rate expected)");
+    }
     if let Some(rows) = &p.pairs {
         let unit = if p.model == "linear" {
             "kn N/m"

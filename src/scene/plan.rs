@@ -43,8 +43,12 @@ pub struct Plan {
     pub pressure: Option<f64>,
     pub solid_fraction: Option<f64>,
     pub shear_rate: f64,
-    /// I = γ̇ d / sqrt(P/ρs) (None at imposed volume: P is measured).
+    /// I = γ̇ d / sqrt(P/ρs) (None at imposed volume: P is measured; None for a force-driven
+    /// wall: γ̇ is not imposed, see `wall_force_estimate`).
     pub inertial_number: Option<f64>,
+    /// The flow a force-driven wall cell is expected to reach (`plan_walls`), an estimate.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wall_force_estimate: Option<super::plan_walls::WallForceEstimate>,
     /// κ = kn/(P d); for Hertz the effective κ (see `hertz_kappa`).
     pub stiffness_number: Option<f64>,
     /// Bond number F_c/(P d²) of a cohesive scene (`scene::bond`); None when dry or at imposed φ.
@@ -57,7 +61,8 @@ pub struct Plan {
     pub steady_strain: f64,
     pub block_strain: f64,
     pub expected_blocks: f64,
-    /// Steps of the shear phase: strain / (γ̇ Δt).
+    /// Steps of the shear phase: strain / (γ̇ Δt), γ̇ the imposed rate or, for a force-driven
+    /// wall, the estimated one (NaN, null in JSON, when no steady rate is expected).
     pub shear_steps: f64,
     /// Estimated wall time of the shear phase at `NOMINAL_PARTICLE_STEPS_PER_S`, s.
     pub estimated_wall_s: f64,
@@ -125,8 +130,30 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
         Target::SolidFraction(x) => (None, Some(x)),
     };
     let d = p.particles.diameter;
-    let inertial_number =
-        pressure.map(|pr| p.control.shear_rate * d / (pr / p.particles.density).sqrt());
+    let wall_force_estimate = match &p.cell.kind {
+        crate::sim::CellKind::WallShear(wp) => {
+            super::plan_walls::estimate(wp, d, p.particles.density)
+        }
+        crate::sim::CellKind::PeriodicShear => None,
+    };
+    let force_driven = matches!(
+        &p.cell.kind,
+        crate::sim::CellKind::WallShear(wp) if matches!(wp.drive, crate::sim::WallDrive::Force(_))
+    );
+    let inertial_number = pressure
+        .filter(|_| !force_driven)
+        .map(|pr| p.control.shear_rate * d / (pr / p.particles.density).sqrt());
+    // The shear rate the step count is planned at: the imposed one, or the estimate of a
+    // force-driven wall (none below μs or above μ2: the count is then not known).
+    let planned_rate = if force_driven {
+        wall_force_estimate
+            .as_ref()
+            .and_then(|e| e.shear_rate)
+            .filter(|g| *g > 0.0)
+            .unwrap_or(f64::NAN)
+    } else {
+        p.control.shear_rate
+    };
     let stiffness_number = pressure.map(|pr| match p.contact.model {
         ElasticModel::Linear { kn, .. } => kn / (pr * d),
         ElasticModel::HertzMindlin {
@@ -140,7 +167,7 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
         .unwrap_or(STEADY_STRAIN_GUESS.min(0.5 * p.run.strain));
     let block_strain = BLOCKS_PER_DECORRELATION * DECORRELATION_STRAIN_GUESS;
     let expected_blocks = (p.run.strain - steady) / block_strain;
-    let shear_steps = p.run.strain / (p.control.shear_rate * timestep);
+    let shear_steps = p.run.strain / (planned_rate * timestep);
     let medium = match &r.fluid {
         None => format!(
             "dry grains: no interstitial fluid (no drag, lubrication or pore pressure){}",
@@ -191,9 +218,29 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
             "mixture of materials: friction and stiffness per pair of species (the pair table; unlike species mix by geometric mean, springs in series / E*, G*)".into(),
         );
     }
-    match inertial_number {
-        Some(i) => physics.push(format!("flow regime: {}", regime_of_i(i))),
-        None => physics.push(
+    match (inertial_number, &wall_force_estimate) {
+        (Some(i), _) => physics.push(format!("flow regime: {}", regime_of_i(i))),
+        (None, Some(e)) => physics.push(match e.inertial_number {
+            Some(i) if i > 0.0 => format!(
+                "flow regime (estimate, τ/P = {:.3} → I ≈ {i:.2e}): {}",
+                e.stress_ratio,
+                regime_of_i(i)
+            ),
+            Some(_) => format!(
+                "flow regime (estimate): τ/P = {:.3} is below μs ≈ {}: the cell creeps or stops (quasi-static); raise control.wall_force to flow",
+                e.stress_ratio,
+                super::plan_walls::ESTIMATE_MU_I[0]
+            ),
+            None => format!(
+                "flow regime (estimate): τ/P = {:.3} is at or above μ2 ≈ {}: no steady μ(I) flow, the top wall keeps accelerating",
+                e.stress_ratio,
+                super::plan_walls::ESTIMATE_MU_I[1]
+            ),
+        }),
+        (None, None) if force_driven => physics.push(
+            "flow regime: set by the measured normal stress at this fixed gap (the wall force imposes τ, I follows)".into(),
+        ),
+        (None, None) => physics.push(
             "flow regime: set by the measured P at this imposed φ (I follows from it)".into(),
         ),
     }
@@ -228,6 +275,7 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
         solid_fraction,
         shear_rate: p.control.shear_rate,
         inertial_number,
+        wall_force_estimate,
         stiffness_number,
         bond_number,
         timestep_fraction: p.run.timestep_fraction,
