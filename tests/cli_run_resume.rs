@@ -35,24 +35,9 @@ fn run(scene: &Path, out: &Path, threads: &str, extra: &[&str]) -> Output {
 /// compared without its timings; scene.resolved.json, which holds the thread count; and
 /// the checkpoints, which hold the wall clock), by path relative to `out`, with its bytes.
 fn outputs(out: &Path) -> Vec<(String, Vec<u8>)> {
-    fn walk(root: &Path, dir: &Path, v: &mut Vec<(String, Vec<u8>)>) {
-        for e in std::fs::read_dir(dir).unwrap() {
-            let p = e.unwrap().path();
-            let name = p.strip_prefix(root).unwrap().to_string_lossy().into_owned();
-            if p.is_dir() {
-                walk(root, &p, v);
-            } else if !(name == "summary.json"
-                || name == "scene.resolved.json"
-                || name.starts_with("checkpoint"))
-            {
-                v.push((name, std::fs::read(&p).unwrap()));
-            }
-        }
-    }
-    let mut v = Vec::new();
-    walk(out, out, &mut v);
-    v.sort();
-    v
+    common::output_files(out, &|name| {
+        !(name == "summary.json" || name == "scene.resolved.json" || name.starts_with("checkpoint"))
+    })
 }
 
 /// Run `text` uninterrupted on one thread; run it again on two threads, SIGKILL that run

@@ -358,8 +358,12 @@ fn start(
     let (prep_steps, prep_wall_s) = match &p.run.load_packing {
         Some(path) => {
             let t = Instant::now();
-            sim.load_packing(path).map_err(sim_error)?;
-            (0, t.elapsed().as_secs_f64())
+            sim.load_packing(path).map_err(|e| match e {
+                SimError::BadParams(m) => CliError::bad(format!("{}: {m}", scene.file)),
+                other => sim_error(other),
+            })?;
+            // A wall packing carries the world's clock: the steps its preparation took.
+            (sim.world().steps, t.elapsed().as_secs_f64())
         }
         None => {
             let r = sim.prepare().map_err(sim_error)?;

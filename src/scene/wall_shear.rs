@@ -94,9 +94,6 @@ pub fn resolve(
             "{key} does not apply to cell.kind = \"wall-shear\" ({hint})"
         ));
     }
-    if cfg.run.load_packing.is_some() || cfg.run.save_packing.is_some() {
-        return Err("run.load_packing / run.save_packing do not apply to cell.kind = \"wall-shear\" (a packing file holds no walls)".into());
-    }
     let d = p.diameter;
     let drive = match (k.wall_velocity, k.wall_force) {
         (Some(_), Some(_)) => {

@@ -32,6 +32,7 @@ pub mod simulation;
 pub mod stokes_drag;
 pub mod timestep;
 pub mod vec3;
+pub mod wall_packing;
 pub mod wall_shear;
 pub mod walls;
 pub mod world;

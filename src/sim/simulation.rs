@@ -388,12 +388,20 @@ impl Simulation {
         report
     }
 
-    /// Save the prepared packing.
+    /// Save the prepared packing: the grains' positions and diameters of a periodic cell, the
+    /// whole prepared state of a wall cell (`wall_packing`).
     pub fn save_packing(&self, path: &Path) -> Result<(), SimError> {
+        if self.walls.is_some() {
+            return super::wall_packing::save(self, path);
+        }
         Packing::of(&self.world).save(path)
     }
-    /// Replace the world by a saved packing (at rest); Δt is re-derived from its diameters.
+    /// Replace the world by a saved packing: a periodic one at rest, Δt re-derived from its
+    /// diameters; a wall cell's prepared state as it was saved (`wall_packing`).
     pub fn load_packing(&mut self, path: &Path) -> Result<(), SimError> {
+        if self.walls.is_some() {
+            return super::wall_packing::load(self, path);
+        }
         let mut w = Packing::load(path)?.to_world(self.params.particles.density);
         if super::prepare::has_species_densities(&self.params) {
             let p = &self.params.particles;

@@ -269,3 +269,23 @@ pub fn large_and_lubricant(count: usize, lubricant: &str) -> String {
          [[species]]\nname = \"lubricant\"\npolydispersity = 0.05\n{lubricant}\n"
     )
 }
+
+/// Every file under `out` (recursively) whose path relative to `out` `keep` accepts, by that
+/// path, with its bytes, sorted by path.
+pub fn output_files(out: &Path, keep: &dyn Fn(&str) -> bool) -> Vec<(String, Vec<u8>)> {
+    fn walk(root: &Path, dir: &Path, keep: &dyn Fn(&str) -> bool, v: &mut Vec<(String, Vec<u8>)>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            let name = p.strip_prefix(root).unwrap().to_string_lossy().into_owned();
+            if p.is_dir() {
+                walk(root, &p, keep, v);
+            } else if keep(&name) {
+                v.push((name, std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    let mut v = Vec::new();
+    walk(out, out, keep, &mut v);
+    v.sort();
+    v
+}

@@ -1,0 +1,85 @@
+//! Prepared packings of the wall-shear cell (`run.save_packing` / `run.load_packing` with
+//! `cell.kind = "wall-shear"`): the whole state at the end of preparation — grains, glued
+//! wall particles, the top wall's position and velocity (hence the gap), the pair list with
+//! its histories — written in the checkpoint format (`checkpoint`, with no samples), so a run
+//! from the file shears exactly as the run that prepared it does.
+//!
+//! The file is stamped with the preparation hash of its scene: SHA-256 of the resolved
+//! parameters with everything that acts only after preparation left out (the wall drive and
+//! the shear rate it implies, run.strain, steady_strain, sample_strain, threads, the packing
+//! paths). A packing of another preparation (other grains, walls, load, gap, seed, Δt) is
+//! refused with one line; one scene's packing serves every drive of the same cell.
+
+use super::checkpoint::{Checkpoint, RunClock};
+use super::params::{CellKind, SimParams, WallDrive};
+use super::simulation::{SimError, Simulation};
+use sha2::{Digest, Sha256};
+use std::path::Path;
+
+/// Hex digits kept of the preparation hash (as the scene hash).
+const HASH_HEX_DIGITS: usize = 16;
+
+/// The preparation hash of `params` (see the module doc for what is left out).
+pub fn preparation_hash(params: &SimParams) -> String {
+    let mut p = params.clone();
+    p.run.strain = 0.0;
+    p.run.steady_strain = None;
+    p.run.sample_strain = 0.0;
+    p.run.threads = 0;
+    p.run.load_packing = None;
+    p.run.save_packing = None;
+    p.control.shear_rate = 0.0;
+    if let CellKind::WallShear(wp) = &mut p.cell.kind {
+        wp.drive = WallDrive::Velocity(0.0);
+    }
+    // Serialising plain parameters cannot fail (no maps with non-string keys).
+    let json = serde_json::to_string(&p).unwrap_or_default();
+    let digest: String = Sha256::digest(json.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    digest[..HASH_HEX_DIGITS].to_string()
+}
+
+/// Write the prepared state of a wall cell to `path` (temporary file, then rename).
+pub fn save(sim: &Simulation, path: &Path) -> Result<(), SimError> {
+    let file = Checkpoint {
+        scene_hash: preparation_hash(&sim.params),
+        state: sim.state(),
+        samples: Vec::new(),
+        clock: RunClock::default(),
+        observer: (),
+    };
+    let bytes = file.encode()?;
+    let io =
+        |e: std::io::Error| SimError::Io(format!("cannot write packing {}: {e}", path.display()));
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, bytes).map_err(io)?;
+    std::fs::rename(&tmp, path).map_err(io)
+}
+
+/// Replace the state of a fresh wall cell by the packing at `path`; a file that is no wall
+/// packing, or one of another preparation, is refused naming `run.load_packing`.
+pub fn load(sim: &mut Simulation, path: &Path) -> Result<(), SimError> {
+    let bad = |m: String| SimError::BadParams(format!("run.load_packing: {} {m}", path.display()));
+    let bytes = std::fs::read(path).map_err(|e| bad(format!("cannot be read: {e}")))?;
+    let file = Checkpoint::<()>::decode(&bytes)
+        .map_err(|e| bad(format!("is not a wall-shear packing ({e})")))?;
+    if !file.samples.is_empty() {
+        return Err(bad(
+            "is a checkpoint of a run, not a prepared packing".into()
+        ));
+    }
+    if file.state.world().walls.is_none() {
+        return Err(bad("holds no walls (not a wall-shear packing)".into()));
+    }
+    let own = preparation_hash(&sim.params);
+    if file.scene_hash != own {
+        return Err(bad(format!(
+            "is a packing of another scene (preparation {}, this scene's {own})",
+            file.scene_hash
+        )));
+    }
+    sim.restore(file.state)
+        .map_err(|m| bad(format!("does not fit this scene: {m}")))
+}
