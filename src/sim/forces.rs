@@ -159,7 +159,12 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             && omega.len() == n_particles
             && inv_mass.len() == n_particles
     );
+    // The reactions are written into the list's spare capacity (one slot per pair of the
+    // chunk at most, so the loop needs no growth check); it only grows after a list build.
     out.reactions.clear();
+    out.reactions.reserve(pairs.len());
+    let spare = out.reactions.spare_capacity_mut();
+    let mut n_reactions = 0usize;
     let PairsMut {
         j: js,
         touching,
@@ -270,11 +275,12 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             // Torques: R_i·lever + M on i, R_j·lever − M on j (M the rolling torque on i).
             f_sum = add(f_sum, resp.force);
             t_sum = add(t_sum, axpy(m_roll, ri, resp.lever));
-            out.reactions.push(Reaction {
+            spare[n_reactions].write(Reaction {
                 j: j as u32,
                 force: scale(resp.force, -1.0),
                 torque: sub(scale(resp.lever, rj), m_roll),
             });
+            n_reactions += 1;
             if FULL {
                 for a in 0..3 {
                     for b in 0..3 {
@@ -287,7 +293,6 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 sums.fl[1][1] += resp.force[1] * l[1];
                 sums.fl[2][2] += resp.force[2] * l[2];
             }
-            sums.contacts += 1.0;
             if FULL {
                 sums.overlap_ratio += overlap / rs;
             }
@@ -305,5 +310,9 @@ fn chunk<L: ContactLaw, const FULL: bool>(
         *force_i = f_sum;
         *torque_i = t_sum;
     }
+    // SAFETY: slots 0..n_reactions of the spare capacity were written above.
+    unsafe { out.reactions.set_len(n_reactions) };
+    // One reaction per touching pair: their count is the number of contacts (exact in f64).
+    sums.contacts = n_reactions as f64;
     sums
 }

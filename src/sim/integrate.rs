@@ -169,7 +169,7 @@ fn advance_with<const WALLS: bool>(
     partial.resize(chunks, KineticSums::empty());
     let shear = w.shear_rate;
     let cell = w.cell.clone();
-    let (radius, inv_mass, inv_inertia) = (&w.radius, &w.inv_mass, &w.inv_inertia);
+    let (radius, inv_mass, inv_inertia) = (&w.radius[..], &w.inv_mass[..], &w.inv_inertia[..]);
     let (force, torque) = (&list.loads.force[..], &list.loads.torque[..]);
     assert!(
         force.len() == n && torque.len() == n,
@@ -185,12 +185,30 @@ fn advance_with<const WALLS: bool>(
         .zip(partial.par_iter_mut())
         .enumerate()
         .for_each(|(c, (((((pos, vel), omega), vel_pred), disp), out))| {
+            // Local copies of the step's constants (kept in registers, not re-read through the
+            // closure's captures after every store).
+            let (cell, shear, h, dt, g, motion) = (cell.clone(), shear, h, dt, g, motion);
+            // The chunk's rows of every per-particle array, all of one length: the loop below
+            // then indexes without bounds checks.
+            let first = c * PARTICLE_CHUNK;
+            let rows = first..first + pos.len();
+            let (force, torque) = (&force[rows.clone()], &torque[rows.clone()]);
+            let (radius, inv_mass) = (&radius[rows.clone()], &inv_mass[rows.clone()]);
+            let inv_inertia = &inv_inertia[rows.clone()];
+            let kind = if WALLS { &kind[rows] } else { &[][..] };
+            let len = pos.len();
+            assert!(
+                vel.len() == len
+                    && omega.len() == len
+                    && vel_pred.len() == len
+                    && disp.len() == len
+                    && (!WALLS || kind.len() == len)
+            );
             let mut s = KineticSums::empty();
-            for k in 0..pos.len() {
-                let i = c * PARTICLE_CHUNK + k;
-                if WALLS && kind[i] != GRAIN {
+            for k in 0..len {
+                if WALLS && kind[k] != GRAIN {
                     // Glued wall particle: the rigid wall velocity, no spin (`walls`).
-                    let v = if kind[i] == TOP_WALL {
+                    let v = if kind[k] == TOP_WALL {
                         motion.top_velocity
                     } else {
                         [0.0; 3]
@@ -206,10 +224,11 @@ fn advance_with<const WALLS: bool>(
                     s.max_disp2 = s.max_disp2.max(norm2(disp[k]));
                     continue;
                 }
-                let (f, t) = (force[i], torque[i]);
-                let (im, ii) = (inv_mass[i], inv_inertia[i]);
+                let (f, t) = (force[k], torque[k]);
+                let (im, ii) = (inv_mass[k], inv_inertia[k]);
+                let v_half = vel[k];
                 // v(t) from v(t − Δt/2); the SLLOD term uses the latest v'_y.
-                let v_full = axpy(vel[k], h, accel_g::<WALLS>(f, im, vel[k], shear, g));
+                let v_full = axpy(v_half, h, accel_g::<WALLS>(f, im, v_half, shear, g));
                 let w_full = axpy(omega[k], h * ii, t);
                 // Only the normal kinetic stresses and the energy are needed each step (barostat,
                 // relaxation checks); the full tensor comes from `kinetic_now` at samples.
@@ -222,21 +241,22 @@ fn advance_with<const WALLS: bool>(
                 vel[k] = v_new;
                 omega[k] = axpy(w_full, h * ii, t);
                 vel_pred[k] = axpy(v_new, h, accel_g::<WALLS>(f, im, v_new, shear, g));
-                let mut p = pos[k];
+                let p0 = pos[k];
                 let step = scale(v_new, dt);
-                p = add(p, step);
+                let mut p = add(p0, step);
                 // Streaming at the mid-step height: a free particle then moves at exactly its
                 // constant lab velocity (v'(t+Δt/2) = v_x − γ̇ y(t+Δt/2) is kept by the kick).
-                p[0] += shear * (pos[k][1] + 0.5 * step[1]) * dt;
+                p[0] += shear * (p0[1] + 0.5 * step[1]) * dt;
                 cell.wrap(&mut p);
                 pos[k] = p;
-                disp[k] = add(disp[k], step);
-                s.max_disp2 = s.max_disp2.max(norm2(disp[k]));
-                let runaway = norm2(step) > (BLOWUP_STEP_FRACTION * radius[i]).powi(2);
+                let moved = add(disp[k], step);
+                disp[k] = moved;
+                s.max_disp2 = s.max_disp2.max(norm2(moved));
+                let runaway = norm2(step) > (BLOWUP_STEP_FRACTION * radius[k]).powi(2);
                 // A sum is non-finite if any term is (inf − inf is NaN).
                 let finite = (p[0] + p[1] + p[2] + v_new[0] + v_new[1] + v_new[2]).is_finite();
                 if (runaway || !finite) && s.bad == usize::MAX {
-                    s.bad = i;
+                    s.bad = first + k;
                 }
             }
             *out = s;

@@ -118,7 +118,7 @@ impl<N: NormalLaw, const ROLLING: bool> ContactLaw for Composed<N, ROLLING> {
         let nr = self.normal.respond(k.overlap, k.vn, k.m_eff, k.r_eff);
         let f_t = self
             .tangential
-            .force(hist_t, k.n, v_t, dt, nr.kt, nr.gamma_t, nr.force);
+            .force(hist_t, k.n, v_t, dt, nr.kt, nr.inv_kt, nr.gamma_t, nr.force);
         let force = axpy(f_t, nr.force, k.n);
         let lever = scale(cross(k.n, f_t), -1.0);
         let rolling = if ROLLING {

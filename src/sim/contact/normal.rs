@@ -13,6 +13,9 @@ pub struct NormalResponse {
     /// Tangential stiffness kt, N/m, and tangential damping γt, kg/s.
     pub kt: f64,
     pub gamma_t: f64,
+    /// 1/kt, 1/m·N (for the truncation of the tangential spring on slip; a constant of the
+    /// linear unit, so the kernel divides once per run rather than once per slip).
+    pub inv_kt: f64,
     /// Elastic energy of the normal spring, J.
     pub energy: f64,
 }
@@ -35,6 +38,8 @@ pub fn damping_ratio(restitution: f64) -> f64 {
 pub struct LinearSpringDashpot {
     pub kn: f64,
     pub kt: f64,
+    /// 1/kt (see `NormalResponse::inv_kt`).
+    pub inv_kt: f64,
     /// 2ζ√kn, so that γn = gamma_coef·√m*.
     pub gamma_coef: f64,
     pub tangential_damping_ratio: f64,
@@ -47,9 +52,11 @@ impl LinearSpringDashpot {
         tangential_damping_ratio: f64,
         restitution: f64,
     ) -> Self {
+        let kt = tangential_ratio * kn;
         LinearSpringDashpot {
             kn,
-            kt: tangential_ratio * kn,
+            kt,
+            inv_kt: 1.0 / kt,
             gamma_coef: 2.0 * damping_ratio(restitution) * kn.sqrt(),
             tangential_damping_ratio,
         }
@@ -70,6 +77,7 @@ impl NormalLaw for LinearSpringDashpot {
             stiffness: self.kn,
             kt: self.kt,
             gamma_t: self.tangential_damping_ratio * gamma_n,
+            inv_kt: self.inv_kt,
             energy: 0.5 * self.kn * overlap * overlap,
         }
     }
@@ -130,6 +138,7 @@ impl NormalLaw for HertzMindlin {
             stiffness: sn,
             kt: st,
             gamma_t,
+            inv_kt: 1.0 / st,
             energy: (4.0 / 15.0) * sn * overlap * overlap,
         }
     }

@@ -14,7 +14,8 @@ pub struct CoulombSpring {
 }
 
 impl CoulombSpring {
-    /// Tangential force on i; `v_t` is the tangential relative velocity of the contact point.
+    /// Tangential force on i; `v_t` is the tangential relative velocity of the contact point,
+    /// `inv_kt` = 1/kt.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn force(
@@ -24,6 +25,7 @@ impl CoulombSpring {
         v_t: V3,
         dt: f64,
         kt: f64,
+        inv_kt: f64,
         gamma_t: f64,
         fn_: f64,
     ) -> V3 {
@@ -45,7 +47,7 @@ impl CoulombSpring {
             };
             // Truncate the spring: −kt ξ − γt vt = f (capped).
             *xi = if kt > 0.0 {
-                scale(axpy(f, gamma_t, v_t), -1.0 / kt)
+                scale(axpy(f, gamma_t, v_t), -inv_kt)
             } else {
                 [0.0; 3]
             };
@@ -67,6 +69,7 @@ mod tests {
             [1.0, 0.0, 0.0],
             1.0,
             10.0,
+            0.1,
             0.0,
             2.0,
         );
@@ -79,7 +82,7 @@ mod tests {
         let t = CoulombSpring { friction: 1e9 };
         let mut xi = [1.0, 0.0, 0.0];
         let n = [0.6, 0.0, 0.8];
-        t.force(&mut xi, n, [0.0; 3], 1.0, 1.0, 0.0, 1.0);
+        t.force(&mut xi, n, [0.0; 3], 1.0, 1.0, 1.0, 0.0, 1.0);
         assert!(dot(xi, n).abs() < 1e-15);
         assert!((norm2(xi) - 1.0).abs() < 1e-14);
     }
