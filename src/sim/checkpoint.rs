@@ -253,7 +253,7 @@ impl Simulation {
         if s.walls.is_some() != matches!(self.params.cell.kind, CellKind::WallShear(_)) {
             return Err("walls in the checkpoint's cell or in the scene's, not in both".into());
         }
-        install(&mut self.pipe.list, s.slots, s.roll, s.builds, &local)
+        install(&mut self.pipe.list, s.slots, s.roll, s.builds, &local, &s.world.inv_mass)
             .map_err(|m| format!("contact list: {m}"))?;
         let loads = &mut self.pipe.list.loads;
         loads.force = s.load_force;
@@ -262,7 +262,7 @@ impl Simulation {
             if [ls.load_force.len(), ls.load_torque.len()] != [n, n] {
                 return Err("lubrication loads of another particle count".into());
             }
-            install(&mut stage.list, ls.slots, ls.roll, ls.builds, &local)
+            install(&mut stage.list, ls.slots, ls.roll, ls.builds, &local, &s.world.inv_mass)
                 .map_err(|m| format!("lubrication list: {m}"))?;
             stage.list.loads.force = ls.load_force;
             stage.list.loads.torque = ls.load_torque;
@@ -277,6 +277,7 @@ impl Simulation {
         pipe.strain_since = s.strain_since;
         pipe.dilation_since = s.dilation_since;
         pipe.forces_valid = s.forces_valid;
+        pipe.reach = None;
         pipe.solid_volume = s.solid_volume;
         pipe.resort_requested = s.resort_requested;
         pipe.smoothed_stiffness = s.smoothed_stiffness;
@@ -322,6 +323,7 @@ fn install(
     roll: Vec<RollSlot>,
     builds: u64,
     local: &[u32],
+    inv_mass: &[f64],
 ) -> Result<(), String> {
     let n = local.len();
     for p in slots.iter_mut() {
@@ -340,7 +342,10 @@ fn install(
     if roll.len() != if list.rolling { slots.len() } else { 0 } {
         return Err("rolling histories do not match the pairs".into());
     }
-    list.restore_pairs(n, &slots, &roll);
+    if inv_mass.len() != n {
+        return Err("masses of another particle count".into());
+    }
+    list.restore_pairs(inv_mass, &slots, &roll);
     list.builds = builds;
     Ok(())
 }

@@ -144,20 +144,18 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     let shear = w.shear_rate;
     let images = w.cell.images();
     let n_particles = w.len();
-    let (pos, radius, vel, vel_pred, omega, inv_mass) = (
+    let (pos, radius, vel, vel_pred, omega) = (
         &w.pos[..],
         &w.radius[..],
         &w.vel[..],
         &w.vel_pred[..],
         &w.omega[..],
-        &w.inv_mass[..],
     );
     assert!(
         radius.len() == n_particles
             && vel.len() == n_particles
             && vel_pred.len() == n_particles
             && omega.len() == n_particles
-            && inv_mass.len() == n_particles
     );
     // The reactions are written into the list's spare capacity (one slot per pair of the
     // chunk at most, so the loop needs no growth check); it only grows after a list build.
@@ -167,6 +165,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     let mut n_reactions = 0usize;
     let PairsMut {
         j: js,
+        m_eff,
         touching,
         xi,
         force,
@@ -177,6 +176,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     let m = js.len();
     assert!(
         touching.len() == m
+            && m_eff.len() == m
             && xi.len() == m
             && force.len() == m
             && lever.len() == m
@@ -191,13 +191,12 @@ fn chunk<L: ContactLaw, const FULL: bool>(
         // One check per row: every local index of the row is below m (no per-pair check).
         assert!(start <= end && end <= m);
         // What the row's pairs share about particle i.
-        let (pos_i, ri, vel_i, vel_pred_i, wi, imi) = (
+        let (pos_i, ri, vel_i, vel_pred_i, wi) = (
             pos[i],
             radius[i],
             vel[i],
             vel_pred[i],
             omega[i],
-            inv_mass[i],
         );
         let mut f_sum = [0.0; 3];
         let mut t_sum = [0.0; 3];
@@ -205,7 +204,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             let j = js[q] as usize;
             assert!(j < n_particles);
             // SAFETY: j < n_particles, the common length of every per-particle array
-            // (asserted above; one compare per pair against seven indexed loads).
+            // (asserted above; one compare per pair against six indexed loads).
             let at = |v: &[V3], k: usize| unsafe { *v.get_unchecked(k) };
             let at1 = |v: &[f64], k: usize| unsafe { *v.get_unchecked(k) };
             let l = images.apply(sub(pos_i, at(pos, j)));
@@ -252,14 +251,13 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             let mut v_pred = sub(vel_pred_i, at(vel_pred, j));
             v_pred[0] += shear * l[1];
             let vn = dot(v_pred, n);
-            let imj = at1(inv_mass, j);
             let kin = PairKinematics {
                 n,
                 overlap,
                 vn,
                 v_rel,
                 w_rel: sub(wi, wj),
-                m_eff: 1.0 / (imi + imj),
+                m_eff: m_eff[q],
                 r_eff: ri * rj / rs,
                 radii: [ri, rj],
                 species,

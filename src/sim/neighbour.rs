@@ -77,6 +77,10 @@ pub struct PairList {
     pub i: Vec<u32>,
     /// Second member j > i of each pair.
     pub j: Vec<u32>,
+    /// Effective mass m* = 1/(1/m_i + 1/m_j) of each pair, kg: fixed while the pair is listed
+    /// (masses change only through an invalidation, which rebuilds), so the kernel reads it
+    /// instead of the second member's mass.
+    pub m_eff: Vec<f64>,
     /// The pair touched at the last force evaluation (its history and output are nonzero).
     pub touching: Vec<bool>,
     /// Tangential spring ξ (displacement of i relative to j at the contact), m.
@@ -114,6 +118,7 @@ pub struct PairList {
 pub struct PairsMut<'a> {
     pub i: &'a [u32],
     pub j: &'a [u32],
+    pub m_eff: &'a [f64],
     pub touching: &'a mut [bool],
     pub xi: &'a mut [V3],
     pub force: &'a mut [V3],
@@ -133,6 +138,7 @@ impl<'a> PairsMut<'a> {
     pub fn split_at(self, mid: usize) -> (PairsMut<'a>, PairsMut<'a>) {
         let (i0, i1) = self.i.split_at(mid);
         let (j0, j1) = self.j.split_at(mid);
+        let (m0, m1) = self.m_eff.split_at(mid);
         let (t0, t1) = self.touching.split_at_mut(mid);
         let (x0, x1) = self.xi.split_at_mut(mid);
         let (f0, f1) = self.force.split_at_mut(mid);
@@ -146,6 +152,7 @@ impl<'a> PairsMut<'a> {
             PairsMut {
                 i: i0,
                 j: j0,
+                m_eff: m0,
                 touching: t0,
                 xi: x0,
                 force: f0,
@@ -155,6 +162,7 @@ impl<'a> PairsMut<'a> {
             PairsMut {
                 i: i1,
                 j: j1,
+                m_eff: m1,
                 touching: t1,
                 xi: x1,
                 force: f1,
@@ -265,6 +273,7 @@ impl PairList {
         } else {
             self.build_cells(w);
         }
+        self.fill_effective_masses(&w.inv_mass);
         self.clear_history();
         self.merge_carried();
         self.transpose(n);
@@ -374,6 +383,17 @@ impl PairList {
         }
     }
 
+    /// The effective mass of every pair from the particles' inverse masses.
+    fn fill_effective_masses(&mut self, inv_mass: &[f64]) {
+        self.m_eff.clear();
+        self.m_eff.extend(
+            self.i
+                .iter()
+                .zip(&self.j)
+                .map(|(&i, &j)| 1.0 / (inv_mass[i as usize] + inv_mass[j as usize])),
+        );
+    }
+
     /// Zeroed history and outputs for the current pairs (none touching).
     fn clear_history(&mut self) {
         let m = self.j.len();
@@ -453,6 +473,7 @@ impl PairList {
         let pairs = PairsMut {
             i: &self.i,
             j: &self.j,
+            m_eff: &self.m_eff,
             touching: &mut self.touching,
             xi: &mut self.xi,
             force: &mut self.force,
@@ -476,10 +497,18 @@ impl PairList {
 
     /// Replace the pairs by `slots` (sorted by i then j, i < j, members below `n`) and their
     /// rolling histories (one per slot when `rolling`, else none), rebuilding the row and
-    /// column indices (a checkpoint load).
-    pub(super) fn restore_pairs(&mut self, n: usize, slots: &[PairSlot], roll: &[RollSlot]) {
+    /// column indices and the effective masses (from the `n` inverse masses; a checkpoint
+    /// load).
+    pub(super) fn restore_pairs(
+        &mut self,
+        inv_mass: &[f64],
+        slots: &[PairSlot],
+        roll: &[RollSlot],
+    ) {
+        let n = inv_mass.len();
         self.i = slots.iter().map(|s| s.i).collect();
         self.j = slots.iter().map(|s| s.j).collect();
+        self.fill_effective_masses(inv_mass);
         self.touching = slots.iter().map(|s| s.touching).collect();
         self.xi = slots.iter().map(|s| s.xi).collect();
         self.force = slots.iter().map(|s| s.force).collect();

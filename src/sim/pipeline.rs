@@ -56,6 +56,10 @@ pub struct Pipeline {
     pub contact: ContactSums,
     /// Kinetic sums at the time of the previous force evaluation (from the last integrate).
     pub kinetic: KineticSums,
+    /// The list's reach 2 R_max + skin, m, once computed after a build (the radii change only
+    /// through an invalidation, which rebuilds): the per-step skin check reads it instead of
+    /// folding over every radius.
+    pub(super) reach: Option<f64>,
     /// Accumulated |γ̇| Δt and |ε̇| Δt since the last build (affine relative motion).
     pub(super) strain_since: f64,
     pub(super) dilation_since: f64,
@@ -83,6 +87,7 @@ impl Pipeline {
             kinetic_partial: Vec::new(),
             contact: ContactSums::default(),
             kinetic: KineticSums::default(),
+            reach: None,
             strain_since: 0.0,
             dilation_since: 0.0,
             forces_valid: false,
@@ -98,12 +103,13 @@ impl Pipeline {
     /// The world was changed from outside: rebuild and recompute forces before the next step.
     pub fn invalidate(&mut self) {
         self.forces_valid = false;
+        self.reach = None;
     }
 
     /// The world is in no particular order (fresh insertion, loaded packing): invalidate and
     /// sort it by cell before the next force evaluation, for memory locality.
     pub fn invalidate_and_resort(&mut self) {
-        self.forces_valid = false;
+        self.invalidate();
         self.resort_requested = true;
     }
 
@@ -164,6 +170,7 @@ impl Pipeline {
         if let Some(l) = self.lub.as_mut() {
             l.build(w);
         }
+        self.reach = None;
         self.disp.clear();
         self.disp.resize(w.len(), [0.0; 3]);
         self.strain_since = 0.0;
@@ -234,7 +241,7 @@ impl Pipeline {
             self.dilation_since += rates.iter().fold(0.0f64, |m, r| m.max(r.abs())) * dt;
         }
         let t2 = Instant::now();
-        let reach = self.list.reach(w);
+        let reach = *self.reach.get_or_insert_with(|| self.list.reach(w));
         let moved = 2.0 * kin.max_disp2.sqrt() + (self.strain_since + self.dilation_since) * reach;
         let affine = self.strain_since + self.dilation_since;
         let lub_moved = self
