@@ -253,8 +253,15 @@ impl Simulation {
         if s.walls.is_some() != matches!(self.params.cell.kind, CellKind::WallShear(_)) {
             return Err("walls in the checkpoint's cell or in the scene's, not in both".into());
         }
-        install(&mut self.pipe.list, s.slots, s.roll, s.builds, &local, &s.world.inv_mass)
-            .map_err(|m| format!("contact list: {m}"))?;
+        install(
+            &mut self.pipe.list,
+            s.slots,
+            s.roll,
+            s.builds,
+            &local,
+            &s.world.inv_mass,
+        )
+        .map_err(|m| format!("contact list: {m}"))?;
         let loads = &mut self.pipe.list.loads;
         loads.force = s.load_force;
         loads.torque = s.load_torque;
@@ -262,8 +269,15 @@ impl Simulation {
             if [ls.load_force.len(), ls.load_torque.len()] != [n, n] {
                 return Err("lubrication loads of another particle count".into());
             }
-            install(&mut stage.list, ls.slots, ls.roll, ls.builds, &local, &s.world.inv_mass)
-                .map_err(|m| format!("lubrication list: {m}"))?;
+            install(
+                &mut stage.list,
+                ls.slots,
+                ls.roll,
+                ls.builds,
+                &local,
+                &s.world.inv_mass,
+            )
+            .map_err(|m| format!("lubrication list: {m}"))?;
             stage.list.loads.force = ls.load_force;
             stage.list.loads.torque = ls.load_torque;
             stage.totals = ls.totals;

@@ -191,13 +191,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
         // One check per row: every local index of the row is below m (no per-pair check).
         assert!(start <= end && end <= m);
         // What the row's pairs share about particle i.
-        let (pos_i, ri, vel_i, vel_pred_i, wi) = (
-            pos[i],
-            radius[i],
-            vel[i],
-            vel_pred[i],
-            omega[i],
-        );
+        let (pos_i, ri, vel_i, vel_pred_i, wi) = (pos[i], radius[i], vel[i], vel_pred[i], omega[i]);
         let mut f_sum = [0.0; 3];
         let mut t_sum = [0.0; 3];
         for q in start..end {
