@@ -342,6 +342,8 @@ mod tests {
         let grains = 40 * 41;
         w.kind[..grains].fill(GRAIN);
         w.vel.resize(n, [0.0; 3]);
+        // Glued wall particles: infinite mass (the list stores each pair's effective mass).
+        w.inv_mass.resize(n, 0.0);
         w.id = (0..n as u32).collect();
         w.walls = Some(WallMotion::default());
         let mut list = PairList::new(0.15, false);
