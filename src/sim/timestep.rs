@@ -7,15 +7,16 @@
 //! Hertz–Mindlin: the Hertz contact duration depends on the impact velocity v,
 //! t_c = 2.868 (m*²/(R* E*² v))^{1/5} (Johnson 1985 §11.4). We evaluate it for the lightest
 //! pair (m* = m_min/2, R* = R_min/2) at the characteristic velocity of the flow,
-//! v_c = max(γ̇ d, √(P/ρs)) — the shear velocity across a grain and the velocity scale of the
-//! confining pressure (the latter only when a pressure is imposed). Contacts in a dense flow
+//! v_c = max(γ̇ d, √(P/ρs), √(τw/ρs)) — the shear velocity across a grain, the velocity scale of
+//! the confining pressure (only when a pressure is imposed) and that of the shear stress τw a
+//! force-driven wall imposes (a fixed-gap cell has no other velocity scale). Contacts in a dense flow
 //! carry forces of order P d², whose static overlap is smaller than the impact overlap at
 //! √(P/ρs), so this t_c is on the safe (short) side. Without any velocity scale (γ̇ = 0 at
 //! imposed volume) the Rayleigh time t_R = π R_min √(ρs/G)/(0.1631ν + 0.8766) is used.
 
 use super::contact::cohesion::MAX_SPECIES;
 use super::contact::{ContactModel, NormalUnit};
-use super::params::{ElasticModel, SimParams, Target};
+use super::params::{CellKind, ElasticModel, SimParams, Target, WallDrive};
 
 /// Binary collision time t_c, s, of the stiffest, lightest pair among spheres of the given
 /// radii and species (empty `species`: all of species 0): for each pair of species present
@@ -66,13 +67,23 @@ fn lightest_density(params: &SimParams) -> f64 {
     (0..p.species.len()).fold(p.density, |m, k| m.min(p.species_density(k)))
 }
 
-/// v_c = max(γ̇ d, √(P/ρs)), m/s (see the module doc; ρs the lightest species').
+/// v_c = max(γ̇ d, √(P/ρs), √(τw/ρs)), m/s (see the module doc; ρs the lightest species').
 pub fn characteristic_velocity(params: &SimParams) -> f64 {
     let shear = params.control.shear_rate * params.particles.diameter;
-    match params.control.target {
-        Target::Pressure(p) => shear.max((p / lightest_density(params)).sqrt()),
-        Target::SolidFraction(_) => shear,
-    }
+    let rho = lightest_density(params);
+    let confining = match params.control.target {
+        Target::Pressure(p) => (p / rho).sqrt(),
+        Target::SolidFraction(_) => 0.0,
+    };
+    let driving = match &params.cell.kind {
+        CellKind::WallShear(wp) => match wp.drive {
+            // τw = f / (√3/2 s²): the force on each particle of the triangular wall lattice.
+            WallDrive::Force(f) => (f / (0.75f64.sqrt() * wp.wall_spacing.powi(2)) / rho).sqrt(),
+            WallDrive::Velocity(_) => 0.0,
+        },
+        _ => 0.0,
+    };
+    shear.max(confining).max(driving)
 }
 
 /// Rayleigh wave time of the smallest sphere of species `s`, s.

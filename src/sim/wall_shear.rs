@@ -3,11 +3,12 @@
 //!
 //! Preparation ("fill the gap, settle"): the grains are inserted at φ = 0.3 between the walls;
 //! - under a normal load P the top wall comes down as a rigid body under P, the x drive off,
-//!   its speed capped at `PREP_VOLUME_RATE` spans per collision time while the fill is loose
+//!   its speed capped at `PREP_VOLUME_RATE` spans per collision time (at most
+//!   `PREP_APPROACH_RADII_PER_COLLISION` smallest radii per collision time) while the fill is loose
 //!   and at `WALL_SPEED_CAP` √(P/ρs) once the grains push back, until the mean normal stress on it over `PREP_CHECK_STEPS` is within
 //!   `PREP_WALL_STRESS_TOL` of P and the kinetic energy per grain is below `PREP_KE_TOL` P d³
 //!   (or `PREP_MAX_INERTIAL_TIMES` inertial times d√(ρs/P) after the descent);
-//! - at a fixed gap the top wall moves down at `PREP_VOLUME_RATE` spans per collision time to
+//! - at a fixed gap the top wall moves down at the same loose-fill speed to
 //!   the gap, then the fill relaxes until its kinetic energy per grain is below `PREP_KE_TOL`
 //!   σ d³ (σ the larger wall normal stress) or `PREP_RELAX_COLLISION_TIMES` have passed.
 //!
@@ -41,6 +42,12 @@ pub const FORCE_DRIVE_MIN_INERTIAL: f64 = 1e-3;
 /// span the whole start-up of the flow — several gap strains — in one sample, past any steady
 /// strain. In steady flow the interval from `run.sample_strain` is far shorter.
 pub const FORCE_DRIVE_MAX_INTERVAL_INERTIAL: f64 = 1.0;
+/// Fastest top-wall approach while the fill is loose, in smallest grain radii per collision
+/// time. An impact at speed v overlaps a pair by ≈ v t_c/3 (Hertz) or v t_c/π (linear), so
+/// the cap holds approach overlaps near 2 % of the smallest radius at any size ratio; without
+/// it, `PREP_VOLUME_RATE` spans per (fine-grain) collision time drives a 20:1 lubricant into
+/// overlaps of 20 %.
+pub const PREP_APPROACH_RADII_PER_COLLISION: f64 = 0.05;
 
 /// The wall-shear parameters and the layout of a walled simulation.
 fn wall_setup(sim: &Simulation) -> Result<(WallShearParams, WallLayout), SimError> {
@@ -78,6 +85,16 @@ fn advance_walls(sim: &mut Simulation, steps: u64, ctl: WallControl) -> Result<W
     Ok(sim.pipe.wall_sums)
 }
 
+/// Top-wall speed while the fill is loose, m/s: `PREP_VOLUME_RATE` spans per collision time,
+/// at most `PREP_APPROACH_RADII_PER_COLLISION` smallest grain radii per collision time.
+fn approach_speed(sim: &Simulation, span: f64) -> f64 {
+    let w = &sim.world;
+    let r_min = (0..w.len())
+        .filter(|&i| w.is_grain(i))
+        .fold(f64::INFINITY, |m, i| m.min(w.radius[i]));
+    (PREP_VOLUME_RATE * span).min(PREP_APPROACH_RADII_PER_COLLISION * r_min) / sim.collision_time()
+}
+
 fn top_y(w: &World) -> f64 {
     w.walls.map_or(0.0, |m| m.top_y)
 }
@@ -99,7 +116,7 @@ pub fn prepare_walls(sim: &mut Simulation) -> Result<PrepReport, SimError> {
     match wp.load {
         WallLoad::Pressure(p) => {
             let span = top_y(&sim.world) - lay.bottom_y;
-            let gas_cap = PREP_VOLUME_RATE * span / sim.collision_time();
+            let gas_cap = approach_speed(sim, span);
             ctl.normal = WallNormal::Pressure {
                 stress: p,
                 cap: WALL_SPEED_CAP * (p / rho).sqrt(),
@@ -122,7 +139,7 @@ pub fn prepare_walls(sim: &mut Simulation) -> Result<PrepReport, SimError> {
             let span = top_y(&sim.world) - lay.bottom_y;
             ctl.normal = WallNormal::Approach {
                 target_y,
-                speed: PREP_VOLUME_RATE * span / sim.collision_time(),
+                speed: approach_speed(sim, span),
             };
             while top_y(&sim.world) > target_y {
                 advance_walls(sim, PREP_CHECK_STEPS, ctl)?;
