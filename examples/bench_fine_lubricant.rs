@@ -9,6 +9,20 @@ use rheocal::sim::Simulation;
 use std::path::Path;
 use std::time::Instant;
 
+/// The value after `flag`, or a one-line error naming the flag (exit 2).
+fn value<T: std::str::FromStr>(arg: Option<String>, flag: &str, what: &str) -> T {
+    match arg.as_deref().map(str::parse) {
+        Some(Ok(v)) => v,
+        _ => {
+            eprintln!(
+                "error: {flag} takes {what}, got {:?}",
+                arg.unwrap_or_default()
+            );
+            std::process::exit(2);
+        }
+    }
+}
+
 fn main() {
     let mut files = Vec::new();
     let mut steps = 2000u64;
@@ -16,13 +30,8 @@ fn main() {
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--steps" => steps = args.next().and_then(|s| s.parse().ok()).expect("--steps K"),
-            "--wall-speed" => {
-                wall_speed = args
-                    .next()
-                    .and_then(|s| s.parse().ok())
-                    .expect("--wall-speed V")
-            }
+            "--steps" => steps = value(args.next(), "--steps", "a whole number of steps"),
+            "--wall-speed" => wall_speed = value(args.next(), "--wall-speed", "a speed in m/s"),
             _ => files.push(a),
         }
     }
@@ -35,7 +44,10 @@ fn main() {
             }
         };
         let p = scene.params();
-        let mut sim = Simulation::new(p).unwrap_or_else(|e| panic!("{f}: {e}"));
+        let mut sim = Simulation::new(p).unwrap_or_else(|e| {
+            eprintln!("error: {f}: {e}");
+            std::process::exit(1);
+        });
         // Settle a little first (the first list build and the insertion transient).
         sim.run_steps(steps / 10).unwrap();
         let t = Instant::now();

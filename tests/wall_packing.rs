@@ -49,6 +49,14 @@ fn summary(out: &Path) -> (Value, String) {
     (s, hash)
 }
 
+/// Run `scene` into `out`, require the bad-input exit code 2; its stderr.
+fn refused(scene: &Path, out: &Path) -> String {
+    let o = run(scene, out, &["--quiet"]);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    err
+}
+
 #[test]
 fn a_run_from_a_saved_wall_packing_matches_the_run_that_prepared_it() {
     let dir = tmp("wall_packing");
@@ -110,9 +118,7 @@ fn a_run_from_a_saved_wall_packing_matches_the_run_that_prepared_it() {
         "damaged.toml",
         &scene(3, FORCE, "load_packing = \"damaged.bin\""),
     );
-    let o = run(&damaged, &dir.join("damaged"), &["--quiet"]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    let err = refused(&damaged, &dir.join("damaged"));
     assert!(err.contains("checksum mismatch"), "{err}");
 
     // Another scene's preparation (another seed) is refused with one line, exit code 2.
@@ -120,9 +126,7 @@ fn a_run_from_a_saved_wall_packing_matches_the_run_that_prepared_it() {
         "other.toml",
         &scene(4, FORCE, "load_packing = \"walls.bin\""),
     );
-    let o = run(&other, &dir.join("other"), &["--quiet"]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    let err = refused(&other, &dir.join("other"));
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(
         err.contains("run.load_packing") && err.contains("packing of another scene"),
