@@ -7,6 +7,7 @@
 use super::contact::{ContactLaw, PairKinematics};
 use super::loads::Reaction;
 use super::neighbour::{PairList, PairsMut};
+use super::pair_batch::{respond_lanes, KinematicsLanes, ResponseLanes, LANES};
 use super::vec3::*;
 use super::world::World;
 use rayon::prelude::*;
@@ -131,6 +132,112 @@ struct RowLoads<'a> {
     reactions: &'a mut Vec<Reaction>,
 }
 
+/// What the kernel keeps of a touching pair while it waits in a batch (the lane's geometry
+/// for the contact sums, and where its outputs go).
+#[derive(Clone, Copy, Default)]
+struct LaneMeta {
+    /// Local pair index and local row.
+    q: usize,
+    row: usize,
+    j: u32,
+    l: V3,
+    r2: f64,
+    rs: f64,
+    overlap: f64,
+    ri: f64,
+    rj: f64,
+}
+
+/// A chunk's outputs: the pair slots, its rows' loads and reactions, and its contact sums.
+struct ChunkOut<'a> {
+    touching: &'a mut [bool],
+    xi: &'a mut [V3],
+    force: &'a mut [V3],
+    lever: &'a mut [V3],
+    roll: &'a mut [V3],
+    row_force: &'a mut [V3],
+    row_torque: &'a mut [V3],
+    spare: &'a mut [std::mem::MaybeUninit<Reaction>],
+    n_reactions: usize,
+    sums: ContactSums,
+    /// Global index of the chunk's first pair.
+    base: usize,
+}
+
+impl ChunkOut<'_> {
+    /// Run the law on the first `filled` lanes of a batch and store their results, in lane
+    /// order (= pair order, so every sum is added in the same order as pair by pair).
+    #[inline(always)]
+    fn drain<L: ContactLaw, const FULL: bool>(
+        &mut self,
+        law: &L,
+        dt: f64,
+        kin: &mut KinematicsLanes,
+        resp: &mut ResponseLanes,
+        meta: &[LaneMeta; LANES],
+        filled: usize,
+    ) {
+        if filled < LANES {
+            kin.pad(filled);
+        }
+        respond_lanes(law, kin, dt, resp);
+        for (k, m) in meta.iter().enumerate().take(filled) {
+            let q = m.q;
+            let f = [resp.force[0][k], resp.force[1][k], resp.force[2][k]];
+            let lever = [resp.lever[0][k], resp.lever[1][k], resp.lever[2][k]];
+            let m_roll = if L::ROLLING {
+                [resp.roll[0][k], resp.roll[1][k], resp.roll[2][k]]
+            } else {
+                [0.0; 3]
+            };
+            self.xi[q] = [resp.xi[0][k], resp.xi[1][k], resp.xi[2][k]];
+            if L::ROLLING {
+                self.roll[q] = m_roll;
+            }
+            self.force[q] = f;
+            self.lever[q] = lever;
+            self.touching[q] = true;
+            // Torques: R_i·lever + M on i, R_j·lever − M on j (M the rolling torque on i).
+            self.row_force[m.row] = add(self.row_force[m.row], f);
+            self.row_torque[m.row] = add(self.row_torque[m.row], axpy(m_roll, m.ri, lever));
+            self.spare[self.n_reactions].write(Reaction {
+                j: m.j,
+                force: scale(f, -1.0),
+                torque: sub(scale(lever, m.rj), m_roll),
+            });
+            self.n_reactions += 1;
+            let (l, sums) = (m.l, &mut self.sums);
+            if FULL {
+                for a in 0..3 {
+                    for b in 0..3 {
+                        sums.fl[a][b] += f[a] * l[b];
+                    }
+                }
+                sums.elastic_energy += resp.elastic_energy[k];
+            } else {
+                sums.fl[0][0] += f[0] * l[0];
+                sums.fl[1][1] += f[1] * l[1];
+                sums.fl[2][2] += f[2] * l[2];
+            }
+            if FULL {
+                sums.overlap_ratio += m.overlap / m.rs;
+            }
+            let kn = resp.normal_stiffness[k];
+            let n_y = kin.normal(k)[1];
+            sums.stiffness_yy += kn * n_y * n_y * l[1] * l[1];
+            sums.stiffness_iso += kn * m.r2;
+            // The largest δ/(Ri + Rj): divide only when a new maximum is possible.
+            if m.overlap > sums.max_overlap_ratio * m.rs {
+                let ratio = m.overlap / m.rs;
+                if ratio > sums.max_overlap_ratio {
+                    sums.max_overlap_ratio = ratio;
+                    sums.max_overlap_pair = self.base + q;
+                }
+            }
+        }
+    }
+}
+
 #[inline(always)]
 fn chunk<L: ContactLaw, const FULL: bool>(
     law: &L,
@@ -140,7 +247,6 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     out: RowLoads,
     dt: f64,
 ) -> ContactSums {
-    let mut sums = ContactSums::default();
     let shear = w.shear_rate;
     let images = w.cell.images();
     let n_particles = w.len();
@@ -161,8 +267,6 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     // chunk at most, so the loop needs no growth check); it only grows after a list build.
     out.reactions.clear();
     out.reactions.reserve(pairs.len());
-    let spare = out.reactions.spare_capacity_mut();
-    let mut n_reactions = 0usize;
     let PairsMut {
         j: js,
         m_eff,
@@ -184,16 +288,35 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     );
     // The chunk's pairs are those of its rows: pair p of the list is local index p − base.
     let base = rows[out.first] as usize;
-    for (row, (force_i, torque_i)) in out.force.iter_mut().zip(out.torque.iter_mut()).enumerate() {
-        let i = out.first + row;
+    let first = out.first;
+    let n_rows = out.force.len();
+    let mut o = ChunkOut {
+        touching,
+        xi,
+        force,
+        lever,
+        roll,
+        row_force: out.force,
+        row_torque: out.torque,
+        spare: out.reactions.spare_capacity_mut(),
+        n_reactions: 0,
+        sums: ContactSums::default(),
+        base,
+    };
+    let mut kin_lanes = KinematicsLanes::default();
+    let mut resp_lanes = ResponseLanes::default();
+    let mut meta = [LaneMeta::default(); LANES];
+    let mut filled = 0usize;
+    for row in 0..n_rows {
+        let i = first + row;
         assert!(i < n_particles);
         let (start, end) = (rows[i] as usize - base, rows[i + 1] as usize - base);
         // One check per row: every local index of the row is below m (no per-pair check).
         assert!(start <= end && end <= m);
+        o.row_force[row] = [0.0; 3];
+        o.row_torque[row] = [0.0; 3];
         // What the row's pairs share about particle i.
         let (pos_i, ri, vel_i, vel_pred_i, wi) = (pos[i], radius[i], vel[i], vel_pred[i], omega[i]);
-        let mut f_sum = [0.0; 3];
-        let mut t_sum = [0.0; 3];
         for q in start..end {
             let j = js[q] as usize;
             assert!(j < n_particles);
@@ -214,21 +337,21 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             };
             // A cohesive bond (the pair interacted at the last step) survives separation up
             // to the law's reach; a dry law compiles this test away.
-            let bonded = L::COHESIVE && touching[q] && {
+            let bonded = L::COHESIVE && o.touching[q] && {
                 let reach = rs + law.bond_reach(species, ri * rj / rs);
                 r2 < reach * reach
             };
             if r2 >= rs * rs && !bonded {
                 // Not touching: clear the slot (once — most listed pairs stay apart for many
                 // steps).
-                if touching[q] {
-                    xi[q] = [0.0; 3];
-                    force[q] = [0.0; 3];
-                    lever[q] = [0.0; 3];
+                if o.touching[q] {
+                    o.xi[q] = [0.0; 3];
+                    o.force[q] = [0.0; 3];
+                    o.lever[q] = [0.0; 3];
                     if L::ROLLING {
-                        roll[q] = [0.0; 3];
+                        o.roll[q] = [0.0; 3];
                     }
-                    touching[q] = false;
+                    o.touching[q] = false;
                 }
                 continue;
             }
@@ -256,52 +379,30 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 radii: [ri, rj],
                 species,
             };
-            let mut m_roll = if L::ROLLING { roll[q] } else { [0.0; 3] };
-            let resp = law.respond(&kin, dt, &mut xi[q], &mut m_roll);
-            if L::ROLLING {
-                roll[q] = m_roll;
-            }
-            force[q] = resp.force;
-            lever[q] = resp.lever;
-            touching[q] = true;
-            // Torques: R_i·lever + M on i, R_j·lever − M on j (M the rolling torque on i).
-            f_sum = add(f_sum, resp.force);
-            t_sum = add(t_sum, axpy(m_roll, ri, resp.lever));
-            spare[n_reactions].write(Reaction {
+            let hist_r = if L::ROLLING { o.roll[q] } else { [0.0; 3] };
+            kin_lanes.set(filled, &kin, o.xi[q], hist_r);
+            meta[filled] = LaneMeta {
+                q,
+                row,
                 j: j as u32,
-                force: scale(resp.force, -1.0),
-                torque: sub(scale(resp.lever, rj), m_roll),
-            });
-            n_reactions += 1;
-            if FULL {
-                for a in 0..3 {
-                    for b in 0..3 {
-                        sums.fl[a][b] += resp.force[a] * l[b];
-                    }
-                }
-                sums.elastic_energy += resp.elastic_energy;
-            } else {
-                sums.fl[0][0] += resp.force[0] * l[0];
-                sums.fl[1][1] += resp.force[1] * l[1];
-                sums.fl[2][2] += resp.force[2] * l[2];
-            }
-            if FULL {
-                sums.overlap_ratio += overlap / rs;
-            }
-            sums.stiffness_yy += resp.normal_stiffness * n[1] * n[1] * l[1] * l[1];
-            sums.stiffness_iso += resp.normal_stiffness * r2;
-            // The largest δ/(Ri + Rj): divide only when a new maximum is possible.
-            if overlap > sums.max_overlap_ratio * rs {
-                let ratio = overlap / rs;
-                if ratio > sums.max_overlap_ratio {
-                    sums.max_overlap_ratio = ratio;
-                    sums.max_overlap_pair = base + q;
-                }
+                l,
+                r2,
+                rs,
+                overlap,
+                ri,
+                rj,
+            };
+            filled += 1;
+            if filled == LANES {
+                o.drain::<L, FULL>(law, dt, &mut kin_lanes, &mut resp_lanes, &meta, filled);
+                filled = 0;
             }
         }
-        *force_i = f_sum;
-        *torque_i = t_sum;
     }
+    if filled > 0 {
+        o.drain::<L, FULL>(law, dt, &mut kin_lanes, &mut resp_lanes, &meta, filled);
+    }
+    let (n_reactions, mut sums) = (o.n_reactions, o.sums);
     // SAFETY: slots 0..n_reactions of the spare capacity were written above.
     unsafe { out.reactions.set_len(n_reactions) };
     // One reaction per touching pair: their count is the number of contacts (exact in f64).

@@ -252,10 +252,11 @@ fn advance_with<const WALLS: bool>(
                 let moved = add(disp[k], step);
                 disp[k] = moved;
                 s.max_disp2 = s.max_disp2.max(norm2(moved));
-                let runaway = norm2(step) > (BLOWUP_STEP_FRACTION * radius[k]).powi(2);
-                // A sum is non-finite if any term is (inf − inf is NaN).
-                let finite = (p[0] + p[1] + p[2] + v_new[0] + v_new[1] + v_new[2]).is_finite();
-                if (runaway || !finite) && s.bad == usize::MAX {
+                // A runaway step, or a non-finite one (NaN fails every comparison, ∞ this
+                // one): the position r(t) + step stays finite while the step is, so one test
+                // covers both the velocity and the position.
+                let sane = norm2(step) <= (BLOWUP_STEP_FRACTION * radius[k]).powi(2);
+                if !sane && s.bad == usize::MAX {
                     s.bad = first + k;
                 }
             }

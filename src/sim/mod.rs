@@ -22,6 +22,7 @@ pub mod lubrication_stage;
 pub mod neighbour;
 pub mod neighbour_levels;
 pub mod packing;
+pub mod pair_batch;
 pub mod params;
 pub mod pipeline;
 pub mod prepare;

@@ -17,6 +17,7 @@
 //! indices (i < j restored by swapping, which flips the sign of the history) and sorted.
 
 use super::cell::{wrap_coord, LeesEdwardsCell};
+use super::contact::EffectiveMass;
 use super::loads::ParticleLoads;
 use super::neighbour_levels::{self as levels, LevelGrids};
 use super::vec3::*;
@@ -77,10 +78,10 @@ pub struct PairList {
     pub i: Vec<u32>,
     /// Second member j > i of each pair.
     pub j: Vec<u32>,
-    /// Effective mass m* = 1/(1/m_i + 1/m_j) of each pair, kg: fixed while the pair is listed
-    /// (masses change only through an invalidation, which rebuilds), so the kernel reads it
-    /// instead of the second member's mass.
-    pub m_eff: Vec<f64>,
+    /// Effective mass m* = 1/(1/m_i + 1/m_j) of each pair, kg, with its square root: fixed
+    /// while the pair is listed (masses change only through an invalidation, which rebuilds),
+    /// so the kernel reads it instead of the second member's mass.
+    pub m_eff: Vec<EffectiveMass>,
     /// The pair touched at the last force evaluation (its history and output are nonzero).
     pub touching: Vec<bool>,
     /// Tangential spring ξ (displacement of i relative to j at the contact), m.
@@ -118,7 +119,7 @@ pub struct PairList {
 pub struct PairsMut<'a> {
     pub i: &'a [u32],
     pub j: &'a [u32],
-    pub m_eff: &'a [f64],
+    pub m_eff: &'a [EffectiveMass],
     pub touching: &'a mut [bool],
     pub xi: &'a mut [V3],
     pub force: &'a mut [V3],
@@ -386,12 +387,10 @@ impl PairList {
     /// The effective mass of every pair from the particles' inverse masses.
     fn fill_effective_masses(&mut self, inv_mass: &[f64]) {
         self.m_eff.clear();
-        self.m_eff.extend(
-            self.i
-                .iter()
-                .zip(&self.j)
-                .map(|(&i, &j)| 1.0 / (inv_mass[i as usize] + inv_mass[j as usize])),
-        );
+        self.m_eff
+            .extend(self.i.iter().zip(&self.j).map(|(&i, &j)| {
+                EffectiveMass::new(1.0 / (inv_mass[i as usize] + inv_mass[j as usize]))
+            }));
     }
 
     /// Zeroed history and outputs for the current pairs (none touching).

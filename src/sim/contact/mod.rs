@@ -48,6 +48,25 @@ pub struct ContactResponse {
     pub elastic_energy: f64,
 }
 
+/// Effective mass m* = mi mj/(mi + mj) of a pair and its square root (the linear dashpot's
+/// γn = 2ζ√(kn m*) reads √m*, kept per listed pair so that the kernel takes no root for it).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EffectiveMass {
+    /// m*, kg.
+    pub m: f64,
+    /// √m*, kg^½.
+    pub sqrt_m: f64,
+}
+
+impl EffectiveMass {
+    pub fn new(m: f64) -> EffectiveMass {
+        EffectiveMass {
+            m,
+            sqrt_m: m.sqrt(),
+        }
+    }
+}
+
 /// Geometry and kinematics of one touching pair, as the kernel computes them.
 #[derive(Clone, Copy, Debug)]
 pub struct PairKinematics {
@@ -62,8 +81,8 @@ pub struct PairKinematics {
     pub v_rel: V3,
     /// Relative angular velocity ω_i − ω_j, 1/s.
     pub w_rel: V3,
-    /// Effective mass m* = mi mj/(mi + mj) and radius R* = Ri Rj/(Ri + Rj).
-    pub m_eff: f64,
+    /// Effective mass m* (with √m*) and radius R* = Ri Rj/(Ri + Rj).
+    pub m_eff: EffectiveMass,
     pub r_eff: f64,
     /// Radii Ri, Rj, m.
     pub radii: [f64; 2],

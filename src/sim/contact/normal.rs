@@ -3,6 +3,8 @@
 //! Neither clamps the force at zero near the end of a contact: the exact restitution
 //! relations below assume the full dashpot force until the overlap closes (as LAMMPS `hooke`).
 
+use super::EffectiveMass;
+
 /// What a normal unit returns for one contact.
 #[derive(Clone, Copy, Debug)]
 pub struct NormalResponse {
@@ -22,7 +24,7 @@ pub struct NormalResponse {
 
 pub trait NormalLaw: Copy + Send + Sync {
     /// `vn` = (v_i − v_j)·n, negative while approaching.
-    fn respond(&self, overlap: f64, vn: f64, m_eff: f64, r_eff: f64) -> NormalResponse;
+    fn respond(&self, overlap: f64, vn: f64, m_eff: EffectiveMass, r_eff: f64) -> NormalResponse;
 }
 
 /// Damping ratio ζ from the restitution of a linear spring–dashpot:
@@ -70,8 +72,8 @@ impl LinearSpringDashpot {
 
 impl NormalLaw for LinearSpringDashpot {
     #[inline(always)]
-    fn respond(&self, overlap: f64, vn: f64, m_eff: f64, _r_eff: f64) -> NormalResponse {
-        let gamma_n = self.gamma_coef * m_eff.sqrt();
+    fn respond(&self, overlap: f64, vn: f64, m_eff: EffectiveMass, _r_eff: f64) -> NormalResponse {
+        let gamma_n = self.gamma_coef * m_eff.sqrt_m;
         NormalResponse {
             force: self.kn * overlap - gamma_n * vn,
             stiffness: self.kn,
@@ -125,11 +127,11 @@ impl HertzMindlin {
 
 impl NormalLaw for HertzMindlin {
     #[inline(always)]
-    fn respond(&self, overlap: f64, vn: f64, m_eff: f64, r_eff: f64) -> NormalResponse {
+    fn respond(&self, overlap: f64, vn: f64, m_eff: EffectiveMass, r_eff: f64) -> NormalResponse {
         let root = (r_eff * overlap).sqrt();
         let sn = 2.0 * self.e_star * root;
         let st = 8.0 * self.g_star * root;
-        let gamma_n = self.damp_coef * (sn * m_eff).sqrt();
+        let gamma_n = self.damp_coef * (sn * m_eff.m).sqrt();
         // γt = −2√(5/6) β √(St m*) = γn √(St/Sn), St/Sn = 4G*/E* at every overlap.
         let gamma_t = gamma_n * self.tangential_damping_factor;
         // Elastic energy ∫ Fn dδ = (8/15) E* √R* δ^{5/2} = (4/15) Sn δ².
@@ -162,14 +164,14 @@ mod tests {
         let (r, d, m): (f64, f64, f64) = (2.5e-4, 1e-6, 1.3e-6);
         let st = 8.0 * h.g_star * (r * d).sqrt();
         let expect = h.damp_coef * (st * m).sqrt();
-        let got = h.respond(d, 0.0, m, r).gamma_t;
+        let got = h.respond(d, 0.0, EffectiveMass::new(m), r).gamma_t;
         assert!((got / expect - 1.0).abs() < 1e-14, "{got} vs {expect}");
     }
     #[test]
     fn hertz_force_is_four_thirds_e_star_sqrt_r_delta_three_halves() {
         let h = HertzMindlin::new(5e7, 0.24, 1.0);
         let (r, d) = (2.5e-4, 1e-6);
-        let f = h.respond(d, 0.0, 1.0, r).force;
+        let f = h.respond(d, 0.0, EffectiveMass::new(1.0), r).force;
         let expect = 4.0 / 3.0 * h.e_star * r.sqrt() * d.powf(1.5);
         assert!((f / expect - 1.0).abs() < 1e-12);
     }
