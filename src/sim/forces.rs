@@ -4,13 +4,12 @@
 //! so that the totals do not depend on the thread count; and the per-particle force and
 //! torque totals (`loads`) that the integrator reads.
 
-use super::contact::{ContactLaw, PairKinematics};
+use super::contact::ContactLaw;
 use super::loads::Reaction;
 use super::neighbour::{PairList, PairsMut};
-use super::pair_batch::{respond_lanes, KinematicsLanes, ResponseLanes, LANES};
+use super::pair_batch::{respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES};
 use super::vec3::*;
 use super::world::World;
-use rayon::prelude::*;
 
 /// Particles per force chunk: a chunk computes the pairs of a contiguous range of rows, owns
 /// the loads of its rows' first members and defers the reactions (see `loads`). Fixed: the
@@ -88,33 +87,88 @@ fn pair_forces_with<L: ContactLaw, const FULL: bool>(
     let (pairs, loads, rows) = list.pairs_mut();
     assert!(rows.len() == n + 1 && (!L::ROLLING || pairs.roll.len() == pairs.len()));
     loads.prepare(n, chunks);
-    // Each chunk takes the pairs of its rows (contiguous: the list is sorted by i).
-    let parts = pairs.split_lengths((0..chunks).map(|c| {
-        let (a, b) = (c * ROW_CHUNK, ((c + 1) * ROW_CHUNK).min(n));
-        (rows[b] - rows[a]) as usize
-    }));
-    parts
-        .into_par_iter()
-        .zip(loads.force.par_chunks_mut(ROW_CHUNK))
-        .zip(loads.torque.par_chunks_mut(ROW_CHUNK))
-        .zip(loads.reactions.par_iter_mut())
-        .zip(partial.par_iter_mut())
-        .enumerate()
-        .for_each(|(c, ((((pairs, force), torque), reactions), out))| {
-            let out_rows = RowLoads {
-                first: c * ROW_CHUNK,
-                force,
-                torque,
-                reactions,
-            };
-            *out = chunk::<L, FULL>(law, w, rows, pairs, out_rows, dt);
-        });
+    let targets = ChunkTargets {
+        first_chunk: 0,
+        pairs,
+        force: &mut loads.force,
+        torque: &mut loads.torque,
+        reactions: &mut loads.reactions,
+        partial,
+    };
+    run_chunks::<L, FULL>(law, w, rows, targets, dt);
     loads.scatter();
     let mut total = ContactSums::default();
     for p in partial.iter() {
         total.add(p);
     }
     total
+}
+
+/// A run of consecutive force chunks and the outputs they own: the pairs of their rows
+/// (contiguous, the list being sorted by i), their rows' loads, reaction lists and sums.
+struct ChunkTargets<'a> {
+    first_chunk: usize,
+    pairs: PairsMut<'a>,
+    force: &'a mut [V3],
+    torque: &'a mut [V3],
+    reactions: &'a mut [Vec<Reaction>],
+    partial: &'a mut [ContactSums],
+}
+
+/// Compute the chunks of `t`, halving the run between two rayon tasks until one chunk is
+/// left (no per-step allocation; each chunk's work and outputs are the same whichever
+/// thread takes it).
+fn run_chunks<L: ContactLaw, const FULL: bool>(
+    law: &L,
+    w: &World,
+    rows: &[u32],
+    t: ChunkTargets,
+    dt: f64,
+) {
+    let count = t.partial.len();
+    if count == 0 {
+        return;
+    }
+    if count == 1 {
+        let out_rows = RowLoads {
+            first: t.first_chunk * ROW_CHUNK,
+            force: t.force,
+            torque: t.torque,
+            reactions: &mut t.reactions[0],
+        };
+        t.partial[0] = chunk::<L, FULL>(law, w, rows, t.pairs, out_rows, dt);
+        return;
+    }
+    let half = count / 2;
+    let (first_row, mid_row) = (
+        t.first_chunk * ROW_CHUNK,
+        (t.first_chunk + half) * ROW_CHUNK,
+    );
+    let (pairs_a, pairs_b) = t.pairs.split_at((rows[mid_row] - rows[first_row]) as usize);
+    let (force_a, force_b) = t.force.split_at_mut(half * ROW_CHUNK);
+    let (torque_a, torque_b) = t.torque.split_at_mut(half * ROW_CHUNK);
+    let (reactions_a, reactions_b) = t.reactions.split_at_mut(half);
+    let (partial_a, partial_b) = t.partial.split_at_mut(half);
+    let a = ChunkTargets {
+        first_chunk: t.first_chunk,
+        pairs: pairs_a,
+        force: force_a,
+        torque: torque_a,
+        reactions: reactions_a,
+        partial: partial_a,
+    };
+    let b = ChunkTargets {
+        first_chunk: t.first_chunk + half,
+        pairs: pairs_b,
+        force: force_b,
+        torque: torque_b,
+        reactions: reactions_b,
+        partial: partial_b,
+    };
+    rayon::join(
+        || run_chunks::<L, FULL>(law, w, rows, a, dt),
+        || run_chunks::<L, FULL>(law, w, rows, b, dt),
+    );
 }
 
 /// Species index of particle i (0 when the world carries none, e.g. an old packing).
@@ -143,7 +197,6 @@ struct LaneMeta {
     l: V3,
     r2: f64,
     rs: f64,
-    overlap: f64,
     ri: f64,
     rj: f64,
 }
@@ -162,6 +215,7 @@ struct ChunkOut<'a> {
     sums: ContactSums,
     /// Global index of the chunk's first pair.
     base: usize,
+    shear: f64,
 }
 
 impl ChunkOut<'_> {
@@ -180,7 +234,7 @@ impl ChunkOut<'_> {
         if filled < LANES {
             kin.pad(filled);
         }
-        respond_lanes(law, kin, dt, resp);
+        respond_lanes(law, kin, self.shear, dt, resp);
         for (k, m) in meta.iter().enumerate().take(filled) {
             let q = m.q;
             let f = [resp.force[0][k], resp.force[1][k], resp.force[2][k]];
@@ -207,6 +261,7 @@ impl ChunkOut<'_> {
             });
             self.n_reactions += 1;
             let (l, sums) = (m.l, &mut self.sums);
+            let (n_y, overlap) = (resp.n_y[k], resp.overlap[k]);
             if FULL {
                 for a in 0..3 {
                     for b in 0..3 {
@@ -220,15 +275,14 @@ impl ChunkOut<'_> {
                 sums.fl[2][2] += f[2] * l[2];
             }
             if FULL {
-                sums.overlap_ratio += m.overlap / m.rs;
+                sums.overlap_ratio += overlap / m.rs;
             }
             let kn = resp.normal_stiffness[k];
-            let n_y = kin.normal(k)[1];
             sums.stiffness_yy += kn * n_y * n_y * l[1] * l[1];
             sums.stiffness_iso += kn * m.r2;
             // The largest δ/(Ri + Rj): divide only when a new maximum is possible.
-            if m.overlap > sums.max_overlap_ratio * m.rs {
-                let ratio = m.overlap / m.rs;
+            if overlap > sums.max_overlap_ratio * m.rs {
+                let ratio = overlap / m.rs;
                 if ratio > sums.max_overlap_ratio {
                     sums.max_overlap_ratio = ratio;
                     sums.max_overlap_pair = self.base + q;
@@ -302,6 +356,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
         n_reactions: 0,
         sums: ContactSums::default(),
         base,
+        shear,
     };
     let mut kin_lanes = KinematicsLanes::default();
     let mut resp_lanes = ResponseLanes::default();
@@ -355,32 +410,21 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 }
                 continue;
             }
-            let r = r2.sqrt();
-            let n = scale(l, 1.0 / r);
-            let overlap = rs - r;
-            let wj = at(omega, j);
-            // Contact-point relative velocity (half step): peculiar difference + streaming
-            // γ̇ l_y ex − (Ri ωi + Rj ωj) × n; the normal part from the predicted full-step
-            // velocities.
-            let mut v_rel = sub(vel_i, at(vel, j));
-            v_rel[0] += shear * l[1];
-            let v_rel = sub(v_rel, cross(axpy(scale(wi, ri), rj, wj), n));
-            let mut v_pred = sub(vel_pred_i, at(vel_pred, j));
-            v_pred[0] += shear * l[1];
-            let vn = dot(v_pred, n);
-            let kin = PairKinematics {
-                n,
-                overlap,
-                vn,
-                v_rel,
-                w_rel: sub(wi, wj),
+            let input = PairInput {
+                l,
+                r2,
+                ri,
+                rj,
+                dv: sub(vel_i, at(vel, j)),
+                dv_pred: sub(vel_pred_i, at(vel_pred, j)),
+                wi,
+                wj: at(omega, j),
                 m_eff: m_eff[q],
-                r_eff: ri * rj / rs,
-                radii: [ri, rj],
                 species,
+                xi: o.xi[q],
+                roll: if L::ROLLING { o.roll[q] } else { [0.0; 3] },
             };
-            let hist_r = if L::ROLLING { o.roll[q] } else { [0.0; 3] };
-            kin_lanes.set(filled, &kin, o.xi[q], hist_r);
+            kin_lanes.set(filled, &input);
             meta[filled] = LaneMeta {
                 q,
                 row,
@@ -388,7 +432,6 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 l,
                 r2,
                 rs,
-                overlap,
                 ri,
                 rj,
             };

@@ -6,7 +6,7 @@
 //! one pair, so the results are the same bits as one pair at a time.
 
 use super::contact::{ContactLaw, EffectiveMass, PairKinematics};
-use super::vec3::V3;
+use super::vec3::*;
 
 /// Contacts per batch.
 pub const LANES: usize = 8;
@@ -27,27 +27,51 @@ fn set3(a: &mut L3, k: usize, v: V3) {
     a[2][k] = v[2];
 }
 
-/// The inputs of a batch: each lane's kinematics and its tangential and rolling histories.
+/// The inputs of a batch: each lane's geometry, the relative velocities of its centres, the
+/// spins and effective mass, and its tangential and rolling histories. The contact-point
+/// kinematics (`PairKinematics`) are derived lane by lane inside the batch.
 #[derive(Clone, Copy)]
 pub struct KinematicsLanes {
-    n: L3,
-    overlap: L1,
-    vn: L1,
-    v_rel: L3,
-    w_rel: L3,
-    m: L1,
-    sqrt_m: L1,
-    r_eff: L1,
+    /// Branch vector l = r_i − r_j (minimum image) and |l|².
+    l: L3,
+    r2: L1,
     ri: L1,
     rj: L1,
+    /// v_i − v_j at the half step and from the predicted full-step velocities (peculiar).
+    dv: L3,
+    dv_pred: L3,
+    wi: L3,
+    wj: L3,
+    m: L1,
+    sqrt_m: L1,
     species: [[u8; 2]; LANES],
     xi: L3,
     roll: L3,
 }
 
+/// One touching pair as the kernel hands it to a batch.
+#[derive(Clone, Copy)]
+pub struct PairInput {
+    pub l: V3,
+    pub r2: f64,
+    pub ri: f64,
+    pub rj: f64,
+    pub dv: V3,
+    pub dv_pred: V3,
+    pub wi: V3,
+    pub wj: V3,
+    pub m_eff: EffectiveMass,
+    pub species: [u8; 2],
+    pub xi: V3,
+    pub roll: V3,
+}
+
 /// The outputs of a batch: each lane's force, torque terms and updated histories.
 #[derive(Clone, Copy)]
 pub struct ResponseLanes {
+    /// The lane's unit normal's y component and overlap (for the contact sums).
+    pub n_y: L1,
+    pub overlap: L1,
     pub force: L3,
     pub lever: L3,
     pub rolling: L3,
@@ -62,16 +86,16 @@ impl Default for KinematicsLanes {
         let z1 = [0.0; LANES];
         let z3 = [z1; 3];
         KinematicsLanes {
-            n: z3,
-            overlap: z1,
-            vn: z1,
-            v_rel: z3,
-            w_rel: z3,
-            m: z1,
-            sqrt_m: z1,
-            r_eff: z1,
+            l: z3,
+            r2: z1,
             ri: z1,
             rj: z1,
+            dv: z3,
+            dv_pred: z3,
+            wi: z3,
+            wj: z3,
+            m: z1,
+            sqrt_m: z1,
             species: [[0; 2]; LANES],
             xi: z3,
             roll: z3,
@@ -84,6 +108,8 @@ impl Default for ResponseLanes {
         let z1 = [0.0; LANES];
         let z3 = [z1; 3];
         ResponseLanes {
+            n_y: z1,
+            overlap: z1,
             force: z3,
             lever: z3,
             rolling: z3,
@@ -98,70 +124,98 @@ impl Default for ResponseLanes {
 impl KinematicsLanes {
     /// Put one pair into lane k.
     #[inline(always)]
-    pub fn set(&mut self, k: usize, p: &PairKinematics, xi: V3, roll: V3) {
-        set3(&mut self.n, k, p.n);
-        self.overlap[k] = p.overlap;
-        self.vn[k] = p.vn;
-        set3(&mut self.v_rel, k, p.v_rel);
-        set3(&mut self.w_rel, k, p.w_rel);
+    pub fn set(&mut self, k: usize, p: &PairInput) {
+        set3(&mut self.l, k, p.l);
+        self.r2[k] = p.r2;
+        self.ri[k] = p.ri;
+        self.rj[k] = p.rj;
+        set3(&mut self.dv, k, p.dv);
+        set3(&mut self.dv_pred, k, p.dv_pred);
+        set3(&mut self.wi, k, p.wi);
+        set3(&mut self.wj, k, p.wj);
         self.m[k] = p.m_eff.m;
         self.sqrt_m[k] = p.m_eff.sqrt_m;
-        self.r_eff[k] = p.r_eff;
-        self.ri[k] = p.radii[0];
-        self.rj[k] = p.radii[1];
         self.species[k] = p.species;
-        set3(&mut self.xi, k, xi);
-        set3(&mut self.roll, k, roll);
+        set3(&mut self.xi, k, p.xi);
+        set3(&mut self.roll, k, p.roll);
     }
 
     /// Fill lanes `from..LANES` with copies of lane 0 (a partial batch computes whole lanes;
     /// the copies are discarded).
     #[inline(always)]
     pub fn pad(&mut self, from: usize) {
+        let p = self.input(0);
         for k in from..LANES {
-            let (p, xi, roll) = (self.get(0), get3(&self.xi, 0), get3(&self.roll, 0));
-            self.set(k, &p, xi, roll);
+            self.set(k, &p);
         }
     }
 
-    /// Lane k's unit normal.
     #[inline(always)]
-    pub fn normal(&self, k: usize) -> V3 {
-        get3(&self.n, k)
-    }
-
-    #[inline(always)]
-    fn get(&self, k: usize) -> PairKinematics {
-        PairKinematics {
-            n: get3(&self.n, k),
-            overlap: self.overlap[k],
-            vn: self.vn[k],
-            v_rel: get3(&self.v_rel, k),
-            w_rel: get3(&self.w_rel, k),
+    fn input(&self, k: usize) -> PairInput {
+        PairInput {
+            l: get3(&self.l, k),
+            r2: self.r2[k],
+            ri: self.ri[k],
+            rj: self.rj[k],
+            dv: get3(&self.dv, k),
+            dv_pred: get3(&self.dv_pred, k),
+            wi: get3(&self.wi, k),
+            wj: get3(&self.wj, k),
             m_eff: EffectiveMass {
                 m: self.m[k],
                 sqrt_m: self.sqrt_m[k],
             },
-            r_eff: self.r_eff[k],
-            radii: [self.ri[k], self.rj[k]],
             species: self.species[k],
+            xi: get3(&self.xi, k),
+            roll: get3(&self.roll, k),
         }
     }
 }
 
-/// Run the law on every lane: `out` lane k is `law.respond` of input lane k.
+/// The contact kinematics of one touching pair at shear rate γ̇: unit normal n = l/|l|,
+/// overlap Ri + Rj − |l|; contact-point relative velocity at the half step, the peculiar
+/// difference + streaming γ̇ l_y ex − (Ri ωi + Rj ωj) × n; the normal velocity from the
+/// predicted full-step velocities.
+#[inline(always)]
+pub fn kinematics(p: &PairInput, shear: f64) -> PairKinematics {
+    let (l, ri, rj) = (p.l, p.ri, p.rj);
+    let rs = ri + rj;
+    let r = p.r2.sqrt();
+    let n = scale(l, 1.0 / r);
+    let mut v_rel = p.dv;
+    v_rel[0] += shear * l[1];
+    let v_rel = sub(v_rel, cross(axpy(scale(p.wi, ri), rj, p.wj), n));
+    let mut v_pred = p.dv_pred;
+    v_pred[0] += shear * l[1];
+    PairKinematics {
+        n,
+        overlap: rs - r,
+        vn: dot(v_pred, n),
+        v_rel,
+        w_rel: sub(p.wi, p.wj),
+        m_eff: p.m_eff,
+        r_eff: ri * rj / rs,
+        radii: [ri, rj],
+        species: p.species,
+    }
+}
+
+/// Run the law on every lane: `out` lane k is `law.respond` of the kinematics of input lane k.
 #[inline(always)]
 pub fn respond_lanes<L: ContactLaw>(
     law: &L,
     kin: &KinematicsLanes,
+    shear: f64,
     dt: f64,
     out: &mut ResponseLanes,
 ) {
     for k in 0..LANES {
-        let p = kin.get(k);
-        let mut xi = get3(&kin.xi, k);
-        let mut roll = get3(&kin.roll, k);
+        let input = kin.input(k);
+        let p = kinematics(&input, shear);
+        let (mut xi, mut roll) = (input.xi, input.roll);
         let r = law.respond(&p, dt, &mut xi, &mut roll);
+        out.n_y[k] = p.n[1];
+        out.overlap[k] = p.overlap;
         set3(&mut out.force, k, r.force);
         set3(&mut out.lever, k, r.lever);
         set3(&mut out.rolling, k, r.rolling);
