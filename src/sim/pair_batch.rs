@@ -225,3 +225,105 @@ pub fn respond_lanes<L: ContactLaw>(
         set3(&mut out.roll, k, roll);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::contact::{Composed, ContactResponse, CoulombSpring, HertzMindlin};
+    use crate::sim::contact::{LinearSpringDashpot, RollingResistance};
+    use crate::sim::rng::Rng;
+
+    /// A touching pair with random geometry, motion and histories (some sliding, some
+    /// sticking, some fresh with zero history).
+    fn random_pair(rng: &mut Rng) -> PairInput {
+        let mut u = |s: f64| s * (2.0 * rng.uniform() - 1.0);
+        let (ri, rj) = (5e-4 * (1.0 + 0.1 * u(1.0)), 5e-4 * (1.0 + 0.1 * u(1.0)));
+        let dir = [u(1.0), u(1.0), u(1.0)];
+        let r = (ri + rj) * (1.0 - 1e-3 * (1.0 + u(0.9)));
+        let l = scale(dir, r / norm2(dir).sqrt());
+        let v = |u: &mut dyn FnMut(f64) -> f64, s: f64| [u(s), u(s), u(s)];
+        let fresh = u(1.0) > 0.5;
+        let xi = if fresh { [0.0; 3] } else { v(&mut u, 2e-6) };
+        PairInput {
+            l,
+            r2: norm2(l),
+            ri,
+            rj,
+            dv: v(&mut u, 0.05),
+            dv_pred: v(&mut u, 0.05),
+            wi: v(&mut u, 100.0),
+            wj: v(&mut u, 100.0),
+            m_eff: EffectiveMass::new(3e-7 * (1.0 + 0.2 * u(1.0))),
+            species: [0, 0],
+            xi,
+            roll: if fresh { [0.0; 3] } else { v(&mut u, 1e-9) },
+        }
+    }
+
+    fn same(a: V3, b: V3) -> bool {
+        a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+
+    /// Every lane of a full and of a partial batch gives the bits of the law applied to that
+    /// pair alone (forces, torque terms, stiffness, energy and both updated histories).
+    fn lanes_match_pairs<L: ContactLaw>(law: &L, seed: u64) {
+        let (shear, dt) = (10.0, 2e-6);
+        let mut rng = Rng::new(seed);
+        for filled in [LANES, 3, 1] {
+            let pairs: Vec<PairInput> = (0..filled).map(|_| random_pair(&mut rng)).collect();
+            let mut kin = KinematicsLanes::default();
+            for (k, p) in pairs.iter().enumerate() {
+                kin.set(k, p);
+            }
+            kin.pad(filled);
+            let mut out = ResponseLanes::default();
+            respond_lanes(law, &kin, shear, dt, &mut out);
+            for (k, p) in pairs.iter().enumerate() {
+                let (mut xi, mut roll) = (p.xi, p.roll);
+                let one = kinematics(p, shear);
+                let r: ContactResponse = law.respond(&one, dt, &mut xi, &mut roll);
+                assert!(
+                    same(get3(&out.force, k), r.force),
+                    "force, lane {k} of {filled}"
+                );
+                assert!(same(get3(&out.lever, k), r.lever), "lever, lane {k}");
+                assert!(same(get3(&out.rolling, k), r.rolling), "rolling, lane {k}");
+                assert!(same(get3(&out.xi, k), xi) && same(get3(&out.roll, k), roll));
+                assert_eq!(
+                    out.normal_stiffness[k].to_bits(),
+                    r.normal_stiffness.to_bits()
+                );
+                assert_eq!(out.elastic_energy[k].to_bits(), r.elastic_energy.to_bits());
+                assert_eq!(out.n_y[k].to_bits(), one.n[1].to_bits());
+                assert_eq!(out.overlap[k].to_bits(), one.overlap.to_bits());
+                assert!(one.overlap > 0.0 && r.force != [0.0; 3]);
+            }
+        }
+    }
+
+    #[test]
+    fn a_batch_gives_the_bits_of_the_law_pair_by_pair() {
+        let (tangential, rolling) = (
+            CoulombSpring { friction: 0.5 },
+            RollingResistance { friction: 0.1 },
+        );
+        let linear = LinearSpringDashpot::new(1e4, 0.5, 0.5, 0.5);
+        let hertz = HertzMindlin::new(5e7, 0.24, 0.5);
+        lanes_match_pairs(
+            &Composed::<_, true> {
+                normal: linear,
+                tangential,
+                rolling,
+            },
+            1,
+        );
+        lanes_match_pairs(
+            &Composed::<_, false> {
+                normal: hertz,
+                tangential,
+                rolling,
+            },
+            2,
+        );
+    }
+}
