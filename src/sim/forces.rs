@@ -3,6 +3,10 @@
 //! (Love–Weber stress, contacts, overlaps, stiffness), reduced per fixed-size chunk of rows
 //! so that the totals do not depend on the thread count; and the per-particle force and
 //! torque totals (`loads`) that the integrator reads.
+//!
+//! A chunk walks its pairs testing distances only; each touching pair waits in a batch
+//! (`pair_batch`) where the law runs on `LANES` contacts at once, and the batch's results
+//! are then stored and summed in pair order, exactly as one pair at a time would.
 
 use super::contact::ContactLaw;
 use super::loads::Reaction;
@@ -237,14 +241,9 @@ impl ChunkOut<'_> {
         respond_lanes(law, kin, self.shear, dt, resp);
         for (k, m) in meta.iter().enumerate().take(filled) {
             let q = m.q;
-            let f = [resp.force[0][k], resp.force[1][k], resp.force[2][k]];
-            let lever = [resp.lever[0][k], resp.lever[1][k], resp.lever[2][k]];
-            let m_roll = if L::ROLLING {
-                [resp.roll[0][k], resp.roll[1][k], resp.roll[2][k]]
-            } else {
-                [0.0; 3]
-            };
-            self.xi[q] = [resp.xi[0][k], resp.xi[1][k], resp.xi[2][k]];
+            let (f, lever) = (resp.force(k), resp.lever(k));
+            let m_roll = if L::ROLLING { resp.roll(k) } else { [0.0; 3] };
+            self.xi[q] = resp.xi(k);
             if L::ROLLING {
                 self.roll[q] = m_roll;
             }

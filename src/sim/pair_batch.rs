@@ -103,6 +103,29 @@ impl Default for KinematicsLanes {
     }
 }
 
+impl ResponseLanes {
+    /// Lane k's force on i, N.
+    #[inline(always)]
+    pub fn force(&self, k: usize) -> V3 {
+        get3(&self.force, k)
+    }
+    /// Lane k's torque lever term (`ContactResponse::lever`).
+    #[inline(always)]
+    pub fn lever(&self, k: usize) -> V3 {
+        get3(&self.lever, k)
+    }
+    /// Lane k's updated tangential spring ξ, m.
+    #[inline(always)]
+    pub fn xi(&self, k: usize) -> V3 {
+        get3(&self.xi, k)
+    }
+    /// Lane k's updated rolling history (the rolling torque on i), N·m.
+    #[inline(always)]
+    pub fn roll(&self, k: usize) -> V3 {
+        get3(&self.roll, k)
+    }
+}
+
 impl Default for ResponseLanes {
     fn default() -> Self {
         let z1 = [0.0; LANES];
