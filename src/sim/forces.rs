@@ -11,7 +11,7 @@
 use super::contact::ContactLaw;
 use super::loads::Reaction;
 use super::neighbour::{PairList, PairsMut};
-use super::pair_batch::{respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES};
+use super::pair_batch::{get3, respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES};
 use super::vec3::*;
 use super::world::World;
 
@@ -241,9 +241,13 @@ impl ChunkOut<'_> {
         respond_lanes(law, kin, self.shear, dt, resp);
         for (k, m) in meta.iter().enumerate().take(filled) {
             let q = m.q;
-            let (f, lever) = (resp.force(k), resp.lever(k));
-            let m_roll = if L::ROLLING { resp.roll(k) } else { [0.0; 3] };
-            self.xi[q] = resp.xi(k);
+            let (f, lever) = (get3(&resp.force, k), get3(&resp.lever, k));
+            let m_roll = if L::ROLLING {
+                get3(&resp.roll, k)
+            } else {
+                [0.0; 3]
+            };
+            self.xi[q] = get3(&resp.xi, k);
             if L::ROLLING {
                 self.roll[q] = m_roll;
             }

@@ -12,12 +12,13 @@ use super::vec3::*;
 pub const LANES: usize = 8;
 
 /// Lane-major storage of one f64 per lane.
-type L1 = [f64; LANES];
+pub type L1 = [f64; LANES];
 /// Lane-major storage of a vector per lane (component, lane).
-type L3 = [[f64; LANES]; 3];
+pub type L3 = [[f64; LANES]; 3];
 
+/// Lane k of a lane-major vector.
 #[inline(always)]
-fn get3(a: &L3, k: usize) -> V3 {
+pub fn get3(a: &L3, k: usize) -> V3 {
     [a[0][k], a[1][k], a[2][k]]
 }
 #[inline(always)]
@@ -30,7 +31,7 @@ fn set3(a: &mut L3, k: usize, v: V3) {
 /// The inputs of a batch: each lane's geometry, the relative velocities of its centres, the
 /// spins and effective mass, and its tangential and rolling histories. The contact-point
 /// kinematics (`PairKinematics`) are derived lane by lane inside the batch.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 pub struct KinematicsLanes {
     /// Branch vector l = r_i − r_j (minimum image) and |l|².
     l: L3,
@@ -67,7 +68,7 @@ pub struct PairInput {
 }
 
 /// The outputs of a batch: each lane's force, torque terms and updated histories.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 pub struct ResponseLanes {
     /// The lane's unit normal's y component and overlap (for the contact sums).
     pub n_y: L1,
@@ -79,69 +80,6 @@ pub struct ResponseLanes {
     pub elastic_energy: L1,
     pub xi: L3,
     pub roll: L3,
-}
-
-impl Default for KinematicsLanes {
-    fn default() -> Self {
-        let z1 = [0.0; LANES];
-        let z3 = [z1; 3];
-        KinematicsLanes {
-            l: z3,
-            r2: z1,
-            ri: z1,
-            rj: z1,
-            dv: z3,
-            dv_pred: z3,
-            wi: z3,
-            wj: z3,
-            m: z1,
-            sqrt_m: z1,
-            species: [[0; 2]; LANES],
-            xi: z3,
-            roll: z3,
-        }
-    }
-}
-
-impl ResponseLanes {
-    /// Lane k's force on i, N.
-    #[inline(always)]
-    pub fn force(&self, k: usize) -> V3 {
-        get3(&self.force, k)
-    }
-    /// Lane k's torque lever term (`ContactResponse::lever`).
-    #[inline(always)]
-    pub fn lever(&self, k: usize) -> V3 {
-        get3(&self.lever, k)
-    }
-    /// Lane k's updated tangential spring ξ, m.
-    #[inline(always)]
-    pub fn xi(&self, k: usize) -> V3 {
-        get3(&self.xi, k)
-    }
-    /// Lane k's updated rolling history (the rolling torque on i), N·m.
-    #[inline(always)]
-    pub fn roll(&self, k: usize) -> V3 {
-        get3(&self.roll, k)
-    }
-}
-
-impl Default for ResponseLanes {
-    fn default() -> Self {
-        let z1 = [0.0; LANES];
-        let z3 = [z1; 3];
-        ResponseLanes {
-            n_y: z1,
-            overlap: z1,
-            force: z3,
-            lever: z3,
-            rolling: z3,
-            normal_stiffness: z1,
-            elastic_energy: z1,
-            xi: z3,
-            roll: z3,
-        }
-    }
 }
 
 impl KinematicsLanes {
