@@ -5,13 +5,16 @@
 //! torque totals (`loads`) that the integrator reads.
 //!
 //! A chunk walks its pairs testing distances only; each touching pair waits in a batch
-//! (`pair_batch`) where the law runs on `LANES` contacts at once, and the batch's results
-//! are then stored and summed in pair order, exactly as one pair at a time would.
+//! (`pair_batch`) where the law runs on `LANES` contacts at once (one at a time for the laws
+//! that look up per-species tables), and the batch's results are then stored and summed in
+//! pair order, exactly as one pair at a time would.
 
 use super::contact::ContactLaw;
 use super::loads::Reaction;
 use super::neighbour::{PairList, PairsMut};
-use super::pair_batch::{get3, respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES};
+use super::pair_batch::{
+    get3, lanes_of, respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES,
+};
 use super::vec3::*;
 use super::world::World;
 
@@ -235,7 +238,7 @@ impl ChunkOut<'_> {
         meta: &[LaneMeta; LANES],
         filled: usize,
     ) {
-        if filled < LANES {
+        if filled < lanes_of::<L>() {
             kin.pad(filled);
         }
         respond_lanes(law, kin, self.shear, dt, resp);
@@ -439,7 +442,7 @@ fn chunk<L: ContactLaw, const FULL: bool>(
                 rj,
             };
             filled += 1;
-            if filled == LANES {
+            if filled == lanes_of::<L>() {
                 o.drain::<L, FULL>(law, dt, &mut kin_lanes, &mut resp_lanes, &meta, filled);
                 filled = 0;
             }

@@ -11,6 +11,18 @@ use super::vec3::*;
 /// Contacts per batch.
 pub const LANES: usize = 8;
 
+/// Lanes a law's batches use: `LANES`, or one for the laws that look up a per-species table
+/// for each pair (cohesion, mixtures of materials): their lane loop does not vectorise, and
+/// batching them would only add the staging.
+#[inline(always)]
+pub const fn lanes_of<L: ContactLaw>() -> usize {
+    if L::COHESIVE || L::SPECIES {
+        1
+    } else {
+        LANES
+    }
+}
+
 /// Lane-major storage of one f64 per lane.
 pub type L1 = [f64; LANES];
 /// Lane-major storage of a vector per lane (component, lane).
@@ -161,7 +173,7 @@ pub fn kinematics(p: &PairInput, shear: f64) -> PairKinematics {
     }
 }
 
-/// Run the law on every lane: `out` lane k is `law.respond` of the kinematics of input lane k.
+/// Run the law on the law's lanes (`lanes_of`): `out` lane k is `law.respond` of the kinematics of input lane k.
 #[inline(always)]
 pub fn respond_lanes<L: ContactLaw>(
     law: &L,
@@ -170,7 +182,7 @@ pub fn respond_lanes<L: ContactLaw>(
     dt: f64,
     out: &mut ResponseLanes,
 ) {
-    for k in 0..LANES {
+    for k in 0..lanes_of::<L>() {
         let input = kin.input(k);
         let p = kinematics(&input, shear);
         let (mut xi, mut roll) = (input.xi, input.roll);
