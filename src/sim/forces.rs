@@ -275,13 +275,11 @@ impl ChunkOut<'_> {
                     }
                 }
                 sums.elastic_energy += resp.elastic_energy[k];
+                sums.overlap_ratio += overlap / m.rs;
             } else {
                 sums.fl[0][0] += f[0] * l[0];
                 sums.fl[1][1] += f[1] * l[1];
                 sums.fl[2][2] += f[2] * l[2];
-            }
-            if FULL {
-                sums.overlap_ratio += overlap / m.rs;
             }
             let kn = resp.normal_stiffness[k];
             sums.stiffness_yy += kn * n_y * n_y * l[1] * l[1];

@@ -87,7 +87,6 @@ pub struct ResponseLanes {
     pub overlap: L1,
     pub force: L3,
     pub lever: L3,
-    pub rolling: L3,
     pub normal_stiffness: L1,
     pub elastic_energy: L1,
     pub xi: L3,
@@ -191,7 +190,6 @@ pub fn respond_lanes<L: ContactLaw>(
         out.overlap[k] = p.overlap;
         set3(&mut out.force, k, r.force);
         set3(&mut out.lever, k, r.lever);
-        set3(&mut out.rolling, k, r.rolling);
         out.normal_stiffness[k] = r.normal_stiffness;
         out.elastic_energy[k] = r.elastic_energy;
         set3(&mut out.xi, k, xi);
@@ -260,7 +258,6 @@ mod tests {
                     "force, lane {k} of {filled}"
                 );
                 assert!(same(get3(&out.lever, k), r.lever), "lever, lane {k}");
-                assert!(same(get3(&out.rolling, k), r.rolling), "rolling, lane {k}");
                 assert!(same(get3(&out.xi, k), xi) && same(get3(&out.roll, k), roll));
                 assert_eq!(
                     out.normal_stiffness[k].to_bits(),
