@@ -123,13 +123,16 @@ fn assert_same_loads(a: &[([f64; 3], [f64; 3])], b: &[([f64; 3], [f64; 3])]) {
 }
 
 #[test]
-fn kernel_totals_equal_the_sums_over_the_pair_slots_with_and_without_rolling() {
+fn kernel_totals_equal_the_sums_over_the_pair_slots_with_and_without_rolling_on_any_threads() {
     // The kernel sums each particle's loads itself (first-member pairs, then the deferred
     // reactions); the slots keep every pair's force, so the two must agree to round-off,
-    // rolling torques included, also after a re-sort renames the particles.
-    for rolling in [0.0, 0.1] {
+    // rolling torques included, also after a re-sort renames the particles. Three threads
+    // cut the targets into blocks that do not line up with the reaction lists' target groups
+    // (each block must still find every list that reaches it).
+    for (rolling, threads) in [(0.0, 1), (0.1, 1), (0.0, 3), (0.1, 3)] {
         let mut p = dense_linear(400, 1e4, 1000.0, 0.1, 4);
         p.contact.rolling_friction = rolling;
+        p.run.threads = threads;
         let mut sim = Simulation::new(&p).unwrap();
         sim.prepare().unwrap();
         sim.run_shear(0.05, 0.05, &mut |_| {}).unwrap();

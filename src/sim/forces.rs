@@ -10,7 +10,7 @@
 //! pair order, exactly as one pair at a time would.
 
 use super::contact::ContactLaw;
-use super::loads::Reaction;
+use super::loads::{Reaction, ReactionList};
 use super::neighbour::{PairList, PairsMut};
 use super::pair_batch::{
     get3, lanes_of, respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES,
@@ -101,6 +101,7 @@ fn pair_forces_with<L: ContactLaw, const FULL: bool>(
         torque: &mut loads.torque,
         reactions: &mut loads.reactions,
         partial,
+        group_shift: loads.group_shift,
     };
     run_chunks::<L, FULL>(law, w, rows, targets, dt);
     loads.scatter();
@@ -118,8 +119,9 @@ struct ChunkTargets<'a> {
     pairs: PairsMut<'a>,
     force: &'a mut [V3],
     torque: &'a mut [V3],
-    reactions: &'a mut [Vec<Reaction>],
+    reactions: &'a mut [ReactionList],
     partial: &'a mut [ContactSums],
+    group_shift: u32,
 }
 
 /// Compute the chunks of `t`, halving the run between two rayon tasks until one chunk is
@@ -142,40 +144,51 @@ fn run_chunks<L: ContactLaw, const FULL: bool>(
             force: t.force,
             torque: t.torque,
             reactions: &mut t.reactions[0],
+            group_shift: t.group_shift,
         };
         t.partial[0] = chunk::<L, FULL>(law, w, rows, t.pairs, out_rows, dt);
         return;
     }
-    let half = count / 2;
-    let (first_row, mid_row) = (
-        t.first_chunk * ROW_CHUNK,
-        (t.first_chunk + half) * ROW_CHUNK,
-    );
-    let (pairs_a, pairs_b) = t.pairs.split_at((rows[mid_row] - rows[first_row]) as usize);
-    let (force_a, force_b) = t.force.split_at_mut(half * ROW_CHUNK);
-    let (torque_a, torque_b) = t.torque.split_at_mut(half * ROW_CHUNK);
-    let (reactions_a, reactions_b) = t.reactions.split_at_mut(half);
-    let (partial_a, partial_b) = t.partial.split_at_mut(half);
-    let a = ChunkTargets {
-        first_chunk: t.first_chunk,
-        pairs: pairs_a,
-        force: force_a,
-        torque: torque_a,
-        reactions: reactions_a,
-        partial: partial_a,
-    };
-    let b = ChunkTargets {
-        first_chunk: t.first_chunk + half,
-        pairs: pairs_b,
-        force: force_b,
-        torque: torque_b,
-        reactions: reactions_b,
-        partial: partial_b,
-    };
+    let (a, b) = t.split(count / 2, rows);
     rayon::join(
         || run_chunks::<L, FULL>(law, w, rows, a, dt),
         || run_chunks::<L, FULL>(law, w, rows, b, dt),
     );
+}
+
+impl<'a> ChunkTargets<'a> {
+    /// The first `half` chunks and the rest.
+    fn split(self, half: usize, rows: &[u32]) -> (ChunkTargets<'a>, ChunkTargets<'a>) {
+        let t = self;
+        let (first_row, mid_row) = (
+            t.first_chunk * ROW_CHUNK,
+            (t.first_chunk + half) * ROW_CHUNK,
+        );
+        let (pairs_a, pairs_b) = t.pairs.split_at((rows[mid_row] - rows[first_row]) as usize);
+        let (force_a, force_b) = t.force.split_at_mut(half * ROW_CHUNK);
+        let (torque_a, torque_b) = t.torque.split_at_mut(half * ROW_CHUNK);
+        let (reactions_a, reactions_b) = t.reactions.split_at_mut(half);
+        let (partial_a, partial_b) = t.partial.split_at_mut(half);
+        let a = ChunkTargets {
+            first_chunk: t.first_chunk,
+            pairs: pairs_a,
+            force: force_a,
+            torque: torque_a,
+            reactions: reactions_a,
+            partial: partial_a,
+            group_shift: t.group_shift,
+        };
+        let b = ChunkTargets {
+            first_chunk: t.first_chunk + half,
+            pairs: pairs_b,
+            force: force_b,
+            torque: torque_b,
+            reactions: reactions_b,
+            partial: partial_b,
+            group_shift: t.group_shift,
+        };
+        (a, b)
+    }
 }
 
 /// Species index of particle i (0 when the world carries none, e.g. an old packing).
@@ -190,7 +203,9 @@ struct RowLoads<'a> {
     first: usize,
     force: &'a mut [V3],
     torque: &'a mut [V3],
-    reactions: &'a mut Vec<Reaction>,
+    reactions: &'a mut ReactionList,
+    /// Target group of particle j: `j >> group_shift` (see `loads`).
+    group_shift: u32,
 }
 
 /// What the kernel keeps of a touching pair while it waits in a batch (the lane's geometry
@@ -219,6 +234,9 @@ struct ChunkOut<'a> {
     row_torque: &'a mut [V3],
     spare: &'a mut [std::mem::MaybeUninit<Reaction>],
     n_reactions: usize,
+    /// Groups of the reactions' targets, and the shift that gives a particle's group.
+    groups: u64,
+    group_shift: u32,
     sums: ContactSums,
     /// Global index of the chunk's first pair.
     base: usize,
@@ -266,6 +284,7 @@ impl ChunkOut<'_> {
                 torque: sub(scale(lever, m.rj), m_roll),
             });
             self.n_reactions += 1;
+            self.groups |= 1 << (m.j >> self.group_shift);
             let (l, sums) = (m.l, &mut self.sums);
             let (n_y, overlap) = (resp.n_y[k], resp.overlap[k]);
             if FULL {
@@ -323,8 +342,9 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     );
     // The reactions are written into the list's spare capacity (one slot per pair of the
     // chunk at most, so the loop needs no growth check); it only grows after a list build.
-    out.reactions.clear();
-    out.reactions.reserve(pairs.len());
+    let list = &mut out.reactions.items;
+    list.clear();
+    list.reserve(pairs.len());
     let PairsMut {
         j: js,
         m_eff,
@@ -356,8 +376,10 @@ fn chunk<L: ContactLaw, const FULL: bool>(
         roll,
         row_force: out.force,
         row_torque: out.torque,
-        spare: out.reactions.spare_capacity_mut(),
+        spare: list.spare_capacity_mut(),
         n_reactions: 0,
+        groups: 0,
+        group_shift: out.group_shift,
         sums: ContactSums::default(),
         base,
         shear,
@@ -449,9 +471,10 @@ fn chunk<L: ContactLaw, const FULL: bool>(
     if filled > 0 {
         o.drain::<L, FULL>(law, dt, &mut kin_lanes, &mut resp_lanes, &meta, filled);
     }
-    let (n_reactions, mut sums) = (o.n_reactions, o.sums);
+    let (n_reactions, groups, mut sums) = (o.n_reactions, o.groups, o.sums);
     // SAFETY: slots 0..n_reactions of the spare capacity were written above.
-    unsafe { out.reactions.set_len(n_reactions) };
+    unsafe { list.set_len(n_reactions) };
+    out.reactions.groups = groups;
     // One reaction per touching pair: their count is the number of contacts (exact in f64).
     sums.contacts = n_reactions as f64;
     sums
