@@ -47,8 +47,9 @@ fn main() {
         after.forces - before.forces,
         sim.list_builds()
     );
+    let s = sim.sample_now().unwrap();
     println!(
-        "coordination Z {:.2} (threads {threads}, I {inertial})",
-        sim.sample_now().unwrap().coordination
+        "coordination Z {:.2}, solid fraction {:.4} (threads {threads}, I {inertial})",
+        s.coordination, s.solid_fraction
     );
 }

@@ -206,20 +206,16 @@ impl LubricationStage {
         let chunks = m.div_ceil(LUB_PAIR_CHUNK);
         self.partial.resize(chunks, LubricationTotals::default());
         let (law, scheme) = (&self.law, self.scheme);
-        let parts = self
-            .list
-            .pairs_mut()
-            .0
-            .split_lengths((0..chunks).map(|c| LUB_PAIR_CHUNK.min(m - c * LUB_PAIR_CHUNK)));
-        parts
-            .into_par_iter()
-            .zip(self.partial.par_iter_mut())
-            .for_each(|(pairs, out)| {
+        self.list.pairs_mut().0.par_ranges(
+            LUB_PAIR_CHUNK,
+            &mut self.partial,
+            &|pairs, out: &mut LubricationTotals| {
                 *out = match scheme {
                     NormalLubricationScheme::Maxwell => chunk::<true>(law, w, pairs, dt),
                     NormalLubricationScheme::Explicit => chunk::<false>(law, w, pairs, dt),
                 }
-            });
+            },
+        );
         let mut total = LubricationTotals::default();
         for p in &self.partial {
             total.add(p);

@@ -172,16 +172,31 @@ impl<'a> PairsMut<'a> {
             },
         )
     }
-    /// Split into consecutive ranges of the given lengths (their sum at most `len`).
-    pub fn split_lengths(self, lengths: impl Iterator<Item = usize>) -> Vec<PairsMut<'a>> {
-        let mut parts = Vec::new();
-        let mut rest = self;
-        for len in lengths {
-            let (mine, others) = rest.split_at(len);
-            parts.push(mine);
-            rest = others;
+
+    /// Run `f` on consecutive ranges of `len` pairs (the last one shorter), each with its
+    /// own slot of `out` (one per range), in parallel by halving the run between two rayon
+    /// tasks: no per-call allocation, and each range's work is the same whichever thread
+    /// takes it.
+    pub fn par_ranges<T: Send>(
+        self,
+        len: usize,
+        out: &mut [T],
+        f: &(impl Fn(PairsMut<'_>, &mut T) + Sync),
+    ) {
+        match out.len() {
+            0 => {}
+            1 => f(self, &mut out[0]),
+            count => {
+                let half = count / 2;
+                let mid = (half * len).min(self.len());
+                let (a, b) = self.split_at(mid);
+                let (out_a, out_b) = out.split_at_mut(half);
+                rayon::join(
+                    || a.par_ranges(len, out_a, f),
+                    || b.par_ranges(len, out_b, f),
+                );
+            }
         }
-        parts
     }
 }
 
