@@ -5,11 +5,40 @@
 //!
 //! `cargo run --release --example bench_dem [-- STEPS_PER_MEASURE]`
 //! Each configuration is measured twice (1, 2, 1, 2 threads) to show the run-to-run noise
-//! of a shared machine.
+//! of a shared machine. Before and after, it times a cache line passed back and forth
+//! between two threads: on a virtual machine that round trip can change several-fold from
+//! minute to minute (where the host puts the two virtual cores), and the two-thread figures
+//! move with it.
 
 use rheocal::sim::presets;
 use rheocal::sim::*;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
+
+/// Mean time for a cache line to go from one thread to another and back, ns.
+fn cross_core_round_trip_ns() -> f64 {
+    const TRIPS: u64 = 100_000;
+    let flag = AtomicU64::new(0);
+    let wait_for = |v: u64| {
+        while flag.load(Ordering::Acquire) != v {
+            std::hint::spin_loop();
+        }
+    };
+    std::thread::scope(|s| {
+        s.spawn(|| {
+            for k in 0..TRIPS {
+                wait_for(2 * k + 1);
+                flag.store(2 * k + 2, Ordering::Release);
+            }
+        });
+        let t = Instant::now();
+        for k in 0..TRIPS {
+            flag.store(2 * k + 1, Ordering::Release);
+            wait_for(2 * k + 2);
+        }
+        t.elapsed().as_secs_f64() * 1e9 / TRIPS as f64
+    })
+}
 
 fn params(count: usize, hertz: bool) -> SimParams {
     let model = if hertz {
@@ -26,13 +55,17 @@ fn main() {
         .and_then(|a| a.parse().ok())
         .unwrap_or(2000);
     println!(
+        "cross-core round trip {:.0} ns before the measurements",
+        cross_core_round_trip_ns()
+    );
+    println!(
         "{:>6} {:>14} {:>8} {:>16} {:>10} {:>12}",
         "N", "model", "threads", "particle-steps/s", "Z", "pairs/part"
     );
     for &n in &[2000usize, 16000] {
         // The prepared packing is cached in the temp directory (shared with `profile_dem`,
         // same parameters), so repeated benchmarks skip the preparation.
-        let packing = std::env::temp_dir().join(format!("rheocal-profile-{n}.json"));
+        let packing = std::env::temp_dir().join(format!("rheocal-profile-{n}-I0.05.json"));
         if !packing.exists() {
             let t = Instant::now();
             let mut prep = Simulation::new(&params(n, false)).unwrap();
@@ -60,4 +93,8 @@ fn main() {
             }
         }
     }
+    println!(
+        "cross-core round trip {:.0} ns after the measurements",
+        cross_core_round_trip_ns()
+    );
 }
