@@ -50,10 +50,16 @@ fn params(count: usize, hertz: bool) -> SimParams {
 }
 
 fn main() {
-    let steps: u64 = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(2000);
+    let steps: u64 = match std::env::args().nth(1) {
+        None => 2000,
+        Some(a) => match a.parse() {
+            Ok(s) if s > 0 => s,
+            _ => {
+                eprintln!("bench_dem: STEPS_PER_MEASURE = {a:?}: not a positive whole number");
+                std::process::exit(2);
+            }
+        },
+    };
     println!(
         "cross-core round trip {:.0} ns before the measurements",
         cross_core_round_trip_ns()

@@ -159,33 +159,34 @@ fn run_chunks<L: ContactLaw, const FULL: bool>(
 impl<'a> ChunkTargets<'a> {
     /// The first `half` chunks and the rest.
     fn split(self, half: usize, rows: &[u32]) -> (ChunkTargets<'a>, ChunkTargets<'a>) {
-        let t = self;
         let (first_row, mid_row) = (
-            t.first_chunk * ROW_CHUNK,
-            (t.first_chunk + half) * ROW_CHUNK,
+            self.first_chunk * ROW_CHUNK,
+            (self.first_chunk + half) * ROW_CHUNK,
         );
-        let (pairs_a, pairs_b) = t.pairs.split_at((rows[mid_row] - rows[first_row]) as usize);
-        let (force_a, force_b) = t.force.split_at_mut(half * ROW_CHUNK);
-        let (torque_a, torque_b) = t.torque.split_at_mut(half * ROW_CHUNK);
-        let (reactions_a, reactions_b) = t.reactions.split_at_mut(half);
-        let (partial_a, partial_b) = t.partial.split_at_mut(half);
+        let (pairs_a, pairs_b) = self
+            .pairs
+            .split_at((rows[mid_row] - rows[first_row]) as usize);
+        let (force_a, force_b) = self.force.split_at_mut(half * ROW_CHUNK);
+        let (torque_a, torque_b) = self.torque.split_at_mut(half * ROW_CHUNK);
+        let (reactions_a, reactions_b) = self.reactions.split_at_mut(half);
+        let (partial_a, partial_b) = self.partial.split_at_mut(half);
         let a = ChunkTargets {
-            first_chunk: t.first_chunk,
+            first_chunk: self.first_chunk,
             pairs: pairs_a,
             force: force_a,
             torque: torque_a,
             reactions: reactions_a,
             partial: partial_a,
-            group_shift: t.group_shift,
+            group_shift: self.group_shift,
         };
         let b = ChunkTargets {
-            first_chunk: t.first_chunk + half,
+            first_chunk: self.first_chunk + half,
             pairs: pairs_b,
             force: force_b,
             torque: torque_b,
             reactions: reactions_b,
             partial: partial_b,
-            group_shift: t.group_shift,
+            group_shift: self.group_shift,
         };
         (a, b)
     }
