@@ -6,6 +6,7 @@ mod dem_support;
 
 use rheocal::sim::contact::{ContactModel, Jkr};
 use rheocal::sim::forces::{pair_forces, ContactSums};
+use rheocal::sim::loads::ParticleLoads;
 use rheocal::sim::neighbour::PairList;
 use rheocal::sim::world::World;
 use rheocal::sim::*;
@@ -52,7 +53,8 @@ fn jkr_model() -> (ContactModel, Jkr) {
 fn force_at(model: &ContactModel, w: &mut World, list: &mut PairList, x: f64) -> f64 {
     w.pos[1] = [w.pos[0][0] + x, w.pos[0][1], w.pos[0][2]];
     let mut partial: Vec<ContactSums> = Vec::new();
-    rheocal::with_contact_law!(*model, law => pair_forces(&law, w, list, &mut partial, 1e-7, true));
+    let mut loads = ParticleLoads::default();
+    rheocal::with_contact_law!(*model, law => pair_forces(&law, w, list, &mut loads, &mut partial, 1e-7, true));
     // The pair's force is on i = 0 (n from 1 to 0 = −x): the force on 1 along +x is +slot.force[0]·(−1)·(−1).
     -list.force[0][0]
 }

@@ -34,8 +34,9 @@ struct Observer {
 }
 
 impl ShearObserver for Observer {
-    fn sample(&mut self, s: &Sample) {
+    fn sample(&mut self, s: &Sample, _sim: &Simulation) -> Result<(), SimError> {
         self.samples.push(s.clone());
+        Ok(())
     }
     fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
         let c = Checkpoint {
@@ -241,8 +242,9 @@ struct FileObserver {
 }
 
 impl ShearObserver for FileObserver {
-    fn sample(&mut self, s: &Sample) {
+    fn sample(&mut self, s: &Sample, _sim: &Simulation) -> Result<(), SimError> {
         self.samples.push(s.clone());
+        Ok(())
     }
     fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
         self.written += 1;

@@ -92,7 +92,7 @@ fn loads_by_id(sim: &Simulation) -> Vec<([f64; 3], [f64; 3])> {
 /// Force and torque on each particle by global id, from the kernel's totals (what the
 /// integrator reads).
 fn kernel_loads_by_id(sim: &Simulation) -> Vec<([f64; 3], [f64; 3])> {
-    let (w, loads) = (sim.world(), &sim.pair_list().loads);
+    let (w, loads) = (sim.world(), sim.loads());
     let mut v = vec![([0.0; 3], [0.0; 3]); w.len()];
     for k in 0..w.len() {
         v[w.id[k] as usize] = (loads.force[k], loads.torque[k]);

@@ -7,7 +7,9 @@
 mod common;
 use rheocal::sim::cell::LeesEdwardsCell;
 use rheocal::sim::contact::maxwell::explicit_dt_limit;
+use rheocal::sim::coupling::LoadsMut;
 use rheocal::sim::integrate::advance;
+use rheocal::sim::loads::ParticleLoads;
 use rheocal::sim::lubrication_stage::LubricationStage;
 use rheocal::sim::world::World;
 use rheocal::sim::NormalLubricationScheme;
@@ -60,21 +62,31 @@ fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
     // Start on the quasi-steady film: each sphere moves in at half the closing rate F/ν(u₀).
     let v = 0.5 * FORCE / nu(U0);
     w.vel = vec![[0.0, v, 0.0], [0.0, -v, 0.0]];
-    let mut stage = LubricationStage::new(law, scheme, A, 0.15 * A);
+    let mut stage = LubricationStage::new(law, scheme, A, 0.15 * A, RHO);
     stage.build(&w);
     assert_eq!(stage.list.len(), 1);
     // The Maxwell element already carries F (n from j = 1 to i = 0 is −y).
     stage.list.xi[0] = [0.0, -FORCE, 0.0];
     let (mut disp, mut partial) = (vec![[0.0; 3]; 2], Vec::new());
+    let mut loads = ParticleLoads::default();
     let mut out = Vec::with_capacity(steps);
     for k in 0..steps {
         stage.forces(&w, DT);
+        loads.force = vec![[0.0; 3]; 2];
+        loads.torque = vec![[0.0; 3]; 2];
+        stage.add_pair_loads(
+            &w,
+            LoadsMut {
+                force: &mut loads.force,
+                torque: &mut loads.torque,
+            },
+        );
         // The constant external force: its kick F Δt/m on each sphere, towards the other, in
         // the same leapfrog step as the lubrication force (before the drift).
         w.vel[0][1] += FORCE * DT / m;
         w.vel[1][1] -= FORCE * DT / m;
         // The spheres never touch: the lubrication loads are all the loads.
-        advance(&mut w, &stage.list, &mut disp, &mut partial, DT);
+        advance(&mut w, &loads, &mut disp, &mut partial, DT);
         let h = w.pos[1][1] - w.pos[0][1] - 2.0 * A;
         let f = -stage.list.xi[0][1];
         let u = match scheme {

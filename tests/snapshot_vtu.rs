@@ -132,7 +132,7 @@ fn a_sheared_packing_reads_back_exactly_and_its_forces_add_up() {
     }
     let mut singles = 0;
     for i in 0..w.len() {
-        let net = norm2(list.loads.force[i]).sqrt();
+        let net = norm2(sim.loads().force[i]).sqrt();
         assert!(
             net <= f[i] * (1.0 + 1e-12) + 1e-300,
             "particle {i}: {net} > {}",

@@ -1,6 +1,6 @@
 //! One sphere released at rest in the affine shear flow u∞ = γ̇ y e_x, Ω∞ = −(γ̇/2) e_z with
 //! the one-body Stokes drag on (`fluid.drag = "stokes"`, `sim::stokes_drag`), through the
-//! engine's lubrication stage (its loads) and integrator (`integrate::advance`, SLLOD form).
+//! engine's drag coupling (its loads) and integrator (`integrate::advance`, SLLOD form).
 //! Stokes' force −3π η d v' and torque −π η d³ (ω − Ω∞) give the closed forms
 //!
 //!   v'_x(t) = −γ̇ y₀ e^{−t/τ},  x(t) = x₀ + γ̇ y₀ [t − τ (1 − e^{−t/τ})],  τ = m/(3π η d),
@@ -14,9 +14,11 @@
 
 mod common;
 use rheocal::sim::cell::LeesEdwardsCell;
+use rheocal::sim::coupling::{Coupling, CouplingStress, LoadsMut};
 use rheocal::sim::integrate::advance;
-use rheocal::sim::lubrication_stage::{LubricationStage, LubricationTotals};
-use rheocal::sim::stokes_drag::StokesDrag;
+use rheocal::sim::loads::ParticleLoads;
+use rheocal::sim::lubrication_stage::LubricationStage;
+use rheocal::sim::stokes_drag::{StokesDrag, StokesDragCoupling};
 use rheocal::sim::world::World;
 use rheocal::sim::NormalLubricationScheme;
 use std::f64::consts::PI;
@@ -29,9 +31,25 @@ const L: f64 = 20.0 * R;
 /// Height of the sphere in the cell: it starts at rest in the lab, v'_x = −γ̇ y₀.
 const Y0: f64 = 0.75 * L;
 
-fn stage(drag: Option<StokesDrag>) -> LubricationStage {
+fn stage() -> LubricationStage {
     let law = common::full_lubrication(ETA, 0.01, 100.0);
-    LubricationStage::new(law, NormalLubricationScheme::Maxwell, R, 0.1 * R).with_drag(drag)
+    LubricationStage::new(law, NormalLubricationScheme::Maxwell, R, 0.1 * R, RHO)
+}
+
+/// The loads of `coupling` on the one sphere of `w` (a fresh store, as the step gives it).
+fn loads_of(coupling: &mut dyn Coupling, w: &World, dt: f64) -> ParticleLoads {
+    let mut loads = ParticleLoads::default();
+    loads.force = vec![[0.0; 3]; w.len()];
+    loads.torque = vec![[0.0; 3]; w.len()];
+    coupling.add_loads(
+        w,
+        dt,
+        LoadsMut {
+            force: &mut loads.force,
+            torque: &mut loads.torque,
+        },
+    );
+    loads
 }
 
 #[test]
@@ -54,20 +72,18 @@ fn a_sphere_released_in_the_shear_flow_relaxes_to_it_on_the_stokes_times() {
     w.vel = vec![[v0, 0.0, 0.0]];
     let dt = tau_r / 500.0;
     let steps = (5.0 * tau / dt).round() as usize;
-    let mut s = stage(Some(drag));
-    s.build(&w);
-    assert_eq!(s.list.len(), 0);
+    let mut s = StokesDragCoupling { drag, density: RHO };
     let (mut disp, mut partial) = (vec![[0.0; 3]; 1], Vec::new());
     let volume = L * L * L;
     let (mut worst_v, mut worst_x, mut worst_w, mut worst_kin) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     let mut drag_work = 0.0;
     for k in 0..steps {
-        s.forces(&w, dt);
-        // No pair, so no lubrication virial: the drag adds none either.
-        assert_eq!(s.totals, LubricationTotals::default());
-        let f = s.list.loads.force[0];
+        let loads = loads_of(&mut s, &w, dt);
+        // A body force towards the imposed flow: no virial of its own.
+        assert_eq!(s.stress(), CouplingStress::default());
+        let f = loads.force[0];
         drag_work -= f[0] * w.vel[0][0] * dt;
-        advance(&mut w, &s.list, &mut disp, &mut partial, dt);
+        advance(&mut w, &loads, &mut disp, &mut partial, dt);
         // Positions at t = (k+1)Δt, velocities at t − Δt/2 (leapfrog), started at −Δt/2.
         let t = (k + 1) as f64 * dt;
         let th = t - 0.5 * dt;
@@ -127,13 +143,14 @@ fn without_drag_a_lone_sphere_keeps_its_motion() {
     let mut w = World::new(cell, vec![[0.1 * L, Y0, 0.5 * L]], vec![R], RHO);
     w.shear_rate = SHEAR_RATE;
     w.vel = vec![[-SHEAR_RATE * Y0, 0.0, 0.0]];
-    let mut s = stage(None);
+    let mut s = stage();
     s.build(&w);
+    assert_eq!(s.list.len(), 0);
     let (mut disp, mut partial) = (vec![[0.0; 3]; 1], Vec::new());
     for _ in 0..100 {
-        s.forces(&w, 1e-6);
-        assert_eq!(s.list.loads.force[0], [0.0; 3]);
-        advance(&mut w, &s.list, &mut disp, &mut partial, 1e-6);
+        let loads = loads_of(&mut s, &w, 1e-6);
+        assert_eq!(loads.force[0], [0.0; 3]);
+        advance(&mut w, &loads, &mut disp, &mut partial, 1e-6);
     }
     assert_eq!(w.vel[0], [-SHEAR_RATE * Y0, 0.0, 0.0]);
     assert_eq!(w.omega[0], [0.0; 3]);

@@ -25,7 +25,13 @@ const SHEAR_RATE: f64 = 10.0;
 /// Steady rheology and measured Iv at imposed viscous number `iv`.
 fn run(iv: f64, count: usize, strain: f64, steady: f64) -> (f64, f64, Rheology) {
     let mut p = example_params("shear_suspension.toml");
-    let eta = p.suspension.as_ref().unwrap().lubrication.viscosity;
+    let eta = p
+        .suspension
+        .as_ref()
+        .unwrap()
+        .lubrication
+        .unwrap()
+        .viscosity;
     let pressure = eta * SHEAR_RATE / iv;
     p.control.shear_rate = SHEAR_RATE;
     p.control.target = Target::Pressure(pressure);

@@ -43,9 +43,9 @@ fn run(terms: Terms, iv: f64, count: usize, strain: f64, steady: f64) -> (Estima
     let mut p = example_params("shear_suspension.toml");
     let s = p.suspension.as_mut().expect("a suspension scene");
     if terms == Terms::NormalOnly {
-        s.lubrication.tangential = TangentialLubrication::Off;
-        s.lubrication.rolling = false;
-        s.lubrication.twisting = false;
+        s.lubrication.as_mut().unwrap().tangential = TangentialLubrication::Off;
+        s.lubrication.as_mut().unwrap().rolling = false;
+        s.lubrication.as_mut().unwrap().twisting = false;
     }
     let Target::Pressure(pressure) = p.control.target else {
         unreachable!("the example imposes the pressure")
@@ -53,7 +53,7 @@ fn run(terms: Terms, iv: f64, count: usize, strain: f64, steady: f64) -> (Estima
     // I = γ̇ d/√(P/ρs) fixed, then Iv = η_f γ̇/P through η_f.
     let rate = INERTIAL_NUMBER * (pressure / p.particles.density).sqrt() / p.particles.diameter;
     let eta = iv * pressure / rate;
-    s.lubrication.viscosity = eta;
+    s.lubrication.as_mut().unwrap().viscosity = eta;
     p.control.shear_rate = rate;
     p.particles.count = count;
     p.run.strain = strain;

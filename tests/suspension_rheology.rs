@@ -31,7 +31,7 @@ fn scene() -> SimParams {
 fn run(iv: f64, count: usize, strain: f64, steady: f64) -> (Rheology, SuspensionNumbers) {
     let mut p = scene();
     let s = p.suspension.expect("the example scene is a suspension");
-    let eta = s.lubrication.viscosity;
+    let eta = s.lubrication.unwrap().viscosity;
     let pressure = match p.control.target {
         rheocal::sim::Target::Pressure(pr) => pr,
         _ => unreachable!("the example imposes the pressure"),
@@ -124,14 +124,14 @@ fn maxwell_stays_bounded_at_a_roughness_where_the_explicit_normal_dashpot_blows_
     let shear = |scheme: NormalLubricationScheme| {
         let mut p = scene();
         let s = p.suspension.as_mut().unwrap();
-        s.lubrication.roughness = 1e-3;
+        s.lubrication.as_mut().unwrap().roughness = 1e-3;
         s.normal_scheme = scheme;
         p.particles.count = 200;
-        p.control.shear_rate = 0.3 * 100.0 / s.lubrication.viscosity;
+        p.control.shear_rate = 0.3 * 100.0 / s.lubrication.unwrap().viscosity;
         p.run.threads = 1;
         let mut sim = Simulation::new(&p).unwrap();
         sim.prepare().unwrap();
-        let lub = p.suspension.unwrap().lubrication;
+        let lub = p.suspension.unwrap().lubrication.unwrap();
         let r_min = sim
             .world()
             .radius

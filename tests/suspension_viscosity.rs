@@ -48,7 +48,7 @@ fn run(
     p.run.strain = strain;
     p.run.threads = 1;
     let s = p.suspension.as_mut().expect("a suspension scene");
-    let eta = s.lubrication.viscosity;
+    let eta = s.lubrication.unwrap().viscosity;
     s.drag = drag.then_some(StokesDrag { viscosity: eta });
     let sheared = shear_steady(&p, steady);
     let r = &sheared.rheology;

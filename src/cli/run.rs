@@ -22,7 +22,7 @@ use rheocal::plot::timeseries_plot;
 use rheocal::scene::{self, Scene};
 use rheocal::sim::checkpoint::{previous_path, Checkpoint, Refusal, RunClock};
 use rheocal::sim::neighbour::PairList;
-use rheocal::sim::simulation::ShearObserver;
+use rheocal::sim::simulation::{ShearObserver, ShearPlan};
 use rheocal::sim::world::World;
 use rheocal::sim::{Sample, Target};
 use rheocal::sim::{SimError, Simulation};
@@ -115,7 +115,10 @@ fn summary(scene: &Scene, r: &Rheology, run: &RunFigures) -> Value {
         put(&mut m, "eta_s", n.eta_s);
         put(&mut m, "eta_n", n.eta_n);
         m.insert("stokes_number".into(), json!(n.stokes_number));
-        m.insert("lubricated".into(), json!(p.suspension.is_some()));
+        m.insert(
+            "lubricated".into(),
+            json!(p.suspension.is_some_and(|s| s.lubrication.is_some())),
+        );
     }
     let rest = json!({
         "mu_definition": scene.resolved.friction.formula(),
@@ -236,7 +239,7 @@ impl Recorder {
     /// A sample of a wall-shear run: recorded, and the particle snapshot written if one is due
     /// (a failure is kept for after the run).
     pub fn wall_sample(&mut self, s: &Sample, w: &World, list: &PairList) {
-        self.sample(s);
+        self.record(s);
         if let Some(Err(e)) = self
             .snapshots
             .as_mut()
@@ -259,13 +262,19 @@ impl Recorder {
     }
 }
 
-impl ShearObserver for Recorder {
-    fn sample(&mut self, s: &Sample) {
+impl Recorder {
+    /// Record a sample (the progress bar follows it).
+    fn record(&mut self, s: &Sample) {
         self.progress.tick(s.strain);
         self.samples.push(s.clone());
     }
-    fn after_sample(&mut self, sim: &Simulation) -> Result<(), SimError> {
-        let (Some(series), Some(s)) = (&mut self.snapshots, self.samples.last()) else {
+}
+
+impl ShearObserver for Recorder {
+    /// A sample of a periodic run: recorded, and the particle snapshot written if one is due.
+    fn sample(&mut self, s: &Sample, sim: &Simulation) -> Result<(), SimError> {
+        self.record(s);
+        let Some(series) = &mut self.snapshots else {
             return Ok(());
         };
         series
@@ -437,27 +446,21 @@ pub fn run_scene(
         shear_start: Instant::now(),
     };
     let mut walls = None;
-    let checkpoint_strain = scene.resolved.checkpoint_strain;
+    let plan = ShearPlan {
+        strain: p.run.strain,
+        sample_strain: p.run.sample_strain,
+        checkpoint_strain: scene.resolved.checkpoint_strain,
+        snapshots: 1,
+    };
     let report = match sim.wall_layout() {
         Some(lay) => {
             let (mut obs, snapshots) =
                 super::run_walls::observer(scene, &lay, sim.world(), record, &mut rec);
-            let r = sim.run_wall_shear(
-                p.run.strain,
-                p.run.sample_strain,
-                snapshots,
-                checkpoint_strain,
-                &mut obs,
-            );
+            let r = sim.shear(&ShearPlan { snapshots, ..plan }, &mut obs);
             walls = Some((obs.record, lay));
             r
         }
-        None => sim.continue_shear(
-            p.run.strain,
-            p.run.sample_strain,
-            checkpoint_strain,
-            &mut rec,
-        ),
+        None => sim.shear(&plan, &mut rec),
     }
     .map_err(|e| match e {
         SimError::BlowUp { .. } if rec.checkpoint.is_file() => CliError::failed(format!(

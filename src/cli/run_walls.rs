@@ -23,10 +23,9 @@ use rheocal::scene::wall_shear::{
 };
 use rheocal::scene::Scene;
 use rheocal::sim::neighbour::PairList;
-use rheocal::sim::wall_shear::WallShearObserver;
 use rheocal::sim::walls::WallLayout;
 use rheocal::sim::world::World;
-use rheocal::sim::{Sample, SimError, Simulation};
+use rheocal::sim::{Sample, ShearObserver, SimError, Simulation};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Map, Value};
 use std::path::Path;
@@ -50,17 +49,19 @@ pub struct WallObserver<'a> {
     pair: Option<[u8; 2]>,
 }
 
-impl WallShearObserver for WallObserver<'_> {
+impl ShearObserver for WallObserver<'_> {
     fn snapshot(&mut self, w: &World, list: &PairList) {
         self.record.profiles.snapshot(w, list, &self.lay);
     }
-    fn sample(&mut self, s: &Sample, w: &World, list: &PairList) {
-        self.rec.wall_sample(s, w, list);
+    fn sample(&mut self, s: &Sample, sim: &Simulation) -> Result<(), SimError> {
+        let w = sim.world();
+        self.rec.wall_sample(s, w, sim.pair_list());
         self.record.profiles.close_sample(s.strain);
         if let Some([large, small]) = self.pair {
             let h = small_neighbour_histogram(w, large, small);
             self.record.neighbours.push((s.strain, h));
         }
+        Ok(())
     }
     fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
         self.rec.save(sim, Some(self.record.clone()))

@@ -38,15 +38,12 @@ pub fn fluid(cfg: Option<&FluidConfig>) -> Result<Option<FluidParams>, String> {
     }))
 }
 
-/// The one-body drag of `fluid`, if it asks for one; it acts in the lubrication stage, so it
-/// needs `[lubrication]` (`lubricated`).
-pub fn drag(fluid: Option<&FluidParams>, lubricated: bool) -> Result<Option<StokesDrag>, String> {
+/// The one-body drag of `fluid`, if it asks for one (a coupling of its own: it needs no
+/// `[lubrication]`).
+pub fn drag(fluid: Option<&FluidParams>) -> Result<Option<StokesDrag>, String> {
     let Some(f) = fluid.filter(|f| f.stokes_drag) else {
         return Ok(None);
     };
-    if !lubricated {
-        return Err("fluid.drag = \"stokes\" needs a [lubrication] section (the drag acts with the lubrication forces)".into());
-    }
     Ok(Some(StokesDrag {
         viscosity: f.viscosity,
     }))
@@ -218,15 +215,8 @@ mod tests {
             stokes_drag: true,
             ..WATER_GLYCEROL
         };
-        let e = drag(Some(&stokes), false).unwrap_err();
-        assert!(
-            e.starts_with("fluid.drag = \"stokes\" needs a [lubrication]"),
-            "{e}"
-        );
-        assert_eq!(
-            drag(Some(&stokes), true),
-            Ok(Some(StokesDrag { viscosity: 2.0 }))
-        );
-        assert_eq!(drag(Some(&WATER_GLYCEROL), true), Ok(None));
+        // The drag is a coupling of its own: no [lubrication] needed.
+        assert_eq!(drag(Some(&stokes)), Ok(Some(StokesDrag { viscosity: 2.0 })));
+        assert_eq!(drag(Some(&WATER_GLYCEROL)), Ok(None));
     }
 }

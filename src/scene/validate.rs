@@ -481,16 +481,27 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
     contact.species =
         super::materials::resolve(cfg.species.as_deref(), cfg.pair.as_deref(), &contact)?;
     let own_density = particles.species.iter().any(|s| s.density.is_some());
-    if lubrication.is_some() && (contact.species.is_some() || own_density) {
-        // The lubrication stage and its time-step bound take one material and one density.
-        return Err("lubrication: runs with one grain material only (no species.density, species.friction, species stiffness or pair.friction)".into());
+    let drag = suspension::drag(fluid.as_ref())?;
+    if walled && drag.is_some() {
+        // The drag acts relative to the imposed affine flow of the Lees–Edwards cell.
+        return Err(
+            "fluid.drag: runs only in cell.kind = \"periodic-shear\" (the drag is relative to the imposed affine flow)".into(),
+        );
+    }
+    let fluid_forces = match (lubrication.is_some(), drag.is_some()) {
+        (true, _) => Some("lubrication"),
+        (false, true) => Some("fluid.drag"),
+        (false, false) => None,
+    };
+    if let Some(what) = fluid_forces.filter(|_| contact.species.is_some() || own_density) {
+        // The fluid couplings and their time-step bounds take one material and one density.
+        return Err(format!("{what}: runs with one grain material only (no species.density, species.friction, species stiffness or pair.friction)"));
     }
     let profiles = wall_shear::profiles(cfg, particles.diameter)?;
     let (run, checkpoint_strain) = run(cfg, base_dir, &mut warnings)?;
     let snapshot_strain = snapshot_strain(cfg, &run)?;
-    let drag = suspension::drag(fluid.as_ref(), lubrication.is_some())?;
-    let suspension = match (lubrication, fluid.as_ref()) {
-        (Some(lubrication), Some(f)) => Some(SuspensionParams {
+    let suspension = match fluid.as_ref() {
+        Some(f) if fluid_forces.is_some() => Some(SuspensionParams {
             fluid_density: f.density,
             lubrication,
             normal_scheme: NormalLubricationScheme::Maxwell,
@@ -499,7 +510,7 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         _ => None,
     };
     if fluid.is_some() && suspension.is_none() {
-        warnings.push("fluid: no fluid force acts on the grains (no [lubrication]); the fluid only sets γ̇ through control.viscous_number".into());
+        warnings.push("fluid: no fluid force acts on the grains (no [lubrication], no fluid.drag); the fluid only sets γ̇ through control.viscous_number".into());
     }
     Ok(Resolved {
         params: SimParams {

@@ -8,8 +8,9 @@
 //!     E_max = F · ½ M v_ref²,     v_ref² = (γ̇ L_y)² + p/ρs,
 //! ```
 //!
-//! M the total mass, γ̇ L_y the velocity difference across the cell imposed by the
-//! Lees–Edwards faces, p the larger of the imposed pressure and the contact pressure when
+//! M the total mass (of the grains, in a wall cell), γ̇ L_y the velocity difference across
+//! the cell imposed by the Lees–Edwards faces (in a wall cell the top wall's imposed speed,
+//! or under a force drive the speed of an inertial number 1 across the gap), p the larger of the imposed pressure and the contact pressure when
 //! the shear phase started, ρs the grain density. √(p/ρs) is the inertial velocity scale: a
 //! grain released from a contact network at pressure p gains at most about that much speed,
 //! and shear heating of a dissipative flow keeps the fluctuations below the imposed
@@ -38,7 +39,8 @@ pub struct EnergyGuard {
 }
 
 impl EnergyGuard {
-    /// The bound for shearing `w` now (the pipeline holds the contact sums of the last step).
+    /// The bound for shearing the periodic cell `w` now (the pipeline holds the contact sums
+    /// of the last step): v_ref² = (γ̇ L_y)² + p/ρs.
     pub fn for_shear(w: &World, pipe: &Pipeline, p: &SimParams) -> EnergyGuard {
         let mass: f64 = w.inv_mass.iter().map(|im| 1.0 / im).sum();
         let volume = w.cell.volume();
@@ -50,6 +52,13 @@ impl EnergyGuard {
         };
         let pressure = target.max(contact_pressure).max(0.0);
         let v_ref2 = (w.shear_rate * w.cell.l[1]).powi(2) + pressure / p.particles.density;
+        EnergyGuard::new(mass, v_ref2)
+    }
+
+    /// The bound F · ½ M v_ref² for grains of total mass M, kg, and the velocity scale
+    /// v_ref² of the cell's drive and stress, m²/s² (the wall cell: the imposed wall speed
+    /// squared plus p/ρs).
+    pub fn new(mass: f64, v_ref2: f64) -> EnergyGuard {
         EnergyGuard {
             limit: ENERGY_BOUND_FACTOR * 0.5 * mass * v_ref2,
             v_ref2,
@@ -68,7 +77,7 @@ impl EnergyGuard {
             step: w.steps,
             particle: w.id[particle] as usize,
             what: format!(
-                "kinetic energy of the fluctuations {energy:.3e} J exceeds {ENERGY_BOUND_FACTOR} × ½ M v_ref² = {:.3e} J (v_ref = {:.3e} m/s from γ̇ L_y and √(p/ρs)); this particle holds {own:.3e} J: energy is being created — run.timestep_fraction too large for the contact stiffness, a stiffness too high for the time step, or a lubrication gap cutoff too small",
+                "kinetic energy of the fluctuations {energy:.3e} J exceeds {ENERGY_BOUND_FACTOR} × ½ M v_ref² = {:.3e} J (v_ref = {:.3e} m/s from the imposed velocity difference and √(p/ρs)); this particle holds {own:.3e} J: energy is being created — run.timestep_fraction too large for the contact stiffness, a stiffness too high for the time step, or a lubrication gap cutoff too small",
                 self.limit,
                 self.v_ref2.sqrt()
             ),

@@ -13,10 +13,10 @@
 //! wall-shear cell adds its layout (wall particle count, top-wall mass, area) and its
 //! shear-phase state (`wall_shear::WallRun`: the gap at the start of shear and the planned
 //! wall speed); the wall particles, their kinds and the top wall's position and velocity are
-//! in the world. A suspension adds its lubrication stage: the second pair list with every
-//! slot (the Maxwell force vector in `xi`, the last force, lever and rolling torque), by
-//! global ids like the contact list, its build count, its per-particle loads and the sums of
-//! its last evaluation (the barostat reads them at the next step). Nothing
+//! in the world. Each coupling of the step (`coupling`) adds its own state as bytes under its
+//! name (`Coupling::save`; the lubrication films: the second pair list by global ids, its
+//! build count and the sums of its last evaluation), and the couplings' summed stress parts
+//! of the last evaluation (the barostat reads them at the next step). Nothing
 //! is rebuilt or recomputed on load: a rebuild would reset the skin bookkeeping and move the
 //! next re-sort, which reorders the force sums. The random generator is used only to insert
 //! the particles before preparation, so a shear run has no random state to save. The caller
@@ -33,11 +33,11 @@
 //! hand) still leaves a good one to resume from. A file with another magic, format or
 //! length, or whose checksum fails, is refused with one line, and left as it is.
 
+use super::coupling::CouplingStress;
 use super::forces::ContactSums;
 use super::integrate::KineticSums;
-use super::lubrication_stage::LubricationTotals;
-use super::neighbour::{PairList, PairSlot, RollSlot};
 use super::params::CellKind;
+use super::saved_pairs::{state_codec, SavedPairs};
 use super::simulation::{Sample, SimError, Simulation};
 use super::vec3::V3;
 use super::wall_shear::WallRun;
@@ -53,7 +53,7 @@ use std::path::{Path, PathBuf};
 /// First bytes of every checkpoint file.
 pub const CHECKPOINT_MAGIC: &[u8; 8] = b"RHEOCKPT";
 /// The payload layout version; bump it whenever a saved struct changes.
-pub const CHECKPOINT_FORMAT: u32 = 2;
+pub const CHECKPOINT_FORMAT: u32 = 3;
 /// Header bytes: magic, format, payload length, SHA-256.
 const HEADER_LEN: usize = 8 + 4 + 8 + 32;
 
@@ -67,11 +67,9 @@ pub struct SimState {
     shear_time: f64,
     shear_strain: f64,
     shear_steps: u64,
-    /// Pair slots with `i`, `j` holding global particle ids.
-    slots: Vec<PairSlot>,
-    roll: Vec<RollSlot>,
-    builds: u64,
-    /// The kernel's per-particle force and torque totals (local order), which the next
+    /// The contact list by global particle ids.
+    pairs: SavedPairs,
+    /// The step's per-particle force and torque totals (local order), which the next
     /// integration reads.
     load_force: Vec<V3>,
     load_torque: Vec<V3>,
@@ -87,20 +85,50 @@ pub struct SimState {
     /// A wall-shear cell's layout and shear-phase state.
     walls: Option<WallLayout>,
     wall_run: Option<WallRun>,
-    /// A suspension's lubrication stage.
-    lub: Option<LubricationState>,
+    /// Each coupling's own state, in registration order, and their summed stress parts.
+    couplings: Vec<SavedCoupling>,
+    coupling_stress: SavedStress,
 }
 
-/// The lubrication stage between two steps (see the module doc).
+/// One coupling's state: its name and the bytes of `Coupling::save`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-struct LubricationState {
-    /// Pair slots with `i`, `j` holding global particle ids.
-    slots: Vec<PairSlot>,
-    roll: Vec<RollSlot>,
-    builds: u64,
-    load_force: Vec<V3>,
-    load_torque: Vec<V3>,
-    totals: LubricationTotals,
+struct SavedCoupling {
+    name: String,
+    bytes: Vec<u8>,
+}
+
+/// `CouplingStress` as saved.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
+struct SavedStress {
+    lub_normal: [[f64; 3]; 3],
+    lub_shear: [[f64; 3]; 3],
+    fluid: [[f64; 3]; 3],
+    stiffness_yy: f64,
+    stiffness_iso: f64,
+}
+
+impl From<CouplingStress> for SavedStress {
+    fn from(c: CouplingStress) -> SavedStress {
+        SavedStress {
+            lub_normal: c.lub_normal,
+            lub_shear: c.lub_shear,
+            fluid: c.fluid,
+            stiffness_yy: c.stiffness_yy,
+            stiffness_iso: c.stiffness_iso,
+        }
+    }
+}
+
+impl From<SavedStress> for CouplingStress {
+    fn from(c: SavedStress) -> CouplingStress {
+        CouplingStress {
+            lub_normal: c.lub_normal,
+            lub_shear: c.lub_shear,
+            fluid: c.fluid,
+            stiffness_yy: c.stiffness_yy,
+            stiffness_iso: c.stiffness_iso,
+        }
+    }
 }
 
 /// What the run cost before the checkpoint (reported in the summary of a resumed run).
@@ -145,9 +173,7 @@ pub fn previous_path(path: &Path) -> PathBuf {
 }
 
 fn codec() -> impl Options {
-    bincode::DefaultOptions::new()
-        .with_fixint_encoding()
-        .with_little_endian()
+    state_codec()
 }
 
 impl SimState {
@@ -162,15 +188,13 @@ impl Simulation {
     pub fn state(&self) -> SimState {
         let w = &self.world;
         let pipe = &self.pipe;
-        let slots = by_ids(&pipe.list, w);
-        let lub = pipe.lub.as_ref().map(|l| LubricationState {
-            slots: by_ids(&l.list, w),
-            roll: rolls(&l.list),
-            builds: l.list.builds,
-            load_force: l.list.loads.force.clone(),
-            load_torque: l.list.loads.torque.clone(),
-            totals: l.totals,
-        });
+        let mut couplings = Vec::with_capacity(pipe.couplings.len());
+        for c in &pipe.couplings {
+            couplings.push(SavedCoupling {
+                name: c.name().to_string(),
+                bytes: c.save(w),
+            });
+        }
         SimState {
             world: w.clone(),
             vel_pred: w.vel_pred.clone(),
@@ -179,11 +203,9 @@ impl Simulation {
             shear_time: self.shear_time,
             shear_strain: self.shear_strain,
             shear_steps: self.shear_steps,
-            slots,
-            roll: rolls(&pipe.list),
-            builds: pipe.list.builds,
-            load_force: pipe.list.loads.force.clone(),
-            load_torque: pipe.list.loads.torque.clone(),
+            pairs: SavedPairs::of(&pipe.list, w),
+            load_force: pipe.loads.force.clone(),
+            load_torque: pipe.loads.torque.clone(),
             disp: pipe.disp.clone(),
             contact: pipe.contact,
             kinetic: pipe.kinetic,
@@ -195,7 +217,8 @@ impl Simulation {
             smoothed_stiffness: pipe.smoothed_stiffness,
             walls: self.walls,
             wall_run: self.wall_run,
-            lub,
+            couplings,
+            coupling_stress: pipe.coupling_stress.into(),
         }
     }
 
@@ -239,49 +262,36 @@ impl Simulation {
                 _ => return Err(format!("particle id {id} is out of range or repeated")),
             }
         }
-        if s.lub.is_some() != self.pipe.lub.is_some() {
-            return Err(format!(
-                "lubrication stage {} in the checkpoint, {} in the scene",
-                if s.lub.is_some() { "present" } else { "absent" },
-                if self.pipe.lub.is_some() {
-                    "present"
+        let saved: Vec<&str> = s.couplings.iter().map(|c| c.name.as_str()).collect();
+        let scene: Vec<&str> = self.pipe.couplings.iter().map(|c| c.name()).collect();
+        if saved != scene {
+            let list = |v: &[&str]| {
+                if v.is_empty() {
+                    "none".to_string()
                 } else {
-                    "absent"
+                    v.join(", ")
                 }
+            };
+            return Err(format!(
+                "couplings {} in the checkpoint, {} in the scene",
+                list(&saved),
+                list(&scene)
             ));
         }
         if s.walls.is_some() != matches!(self.params.cell.kind, CellKind::WallShear(_)) {
             return Err("walls in the checkpoint's cell or in the scene's, not in both".into());
         }
-        install(
-            &mut self.pipe.list,
-            s.slots,
-            s.roll,
-            s.builds,
-            &local,
-            &s.world.inv_mass,
-        )
-        .map_err(|m| format!("contact list: {m}"))?;
-        let loads = &mut self.pipe.list.loads;
+        s.pairs
+            .install(&mut self.pipe.list, &local, &s.world.inv_mass)
+            .map_err(|m| format!("contact list: {m}"))?;
+        let loads = &mut self.pipe.loads;
         loads.force = s.load_force;
         loads.torque = s.load_torque;
-        if let (Some(ls), Some(stage)) = (s.lub, self.pipe.lub.as_mut()) {
-            if [ls.load_force.len(), ls.load_torque.len()] != [n, n] {
-                return Err("lubrication loads of another particle count".into());
-            }
-            install(
-                &mut stage.list,
-                ls.slots,
-                ls.roll,
-                ls.builds,
-                &local,
-                &s.world.inv_mass,
-            )
-            .map_err(|m| format!("lubrication list: {m}"))?;
-            stage.list.loads.force = ls.load_force;
-            stage.list.loads.torque = ls.load_torque;
-            stage.totals = ls.totals;
+        for (c, saved) in self.pipe.couplings.iter_mut().zip(s.couplings) {
+            c.restore(&saved.bytes, &local, &s.world.inv_mass)
+                .map_err(|m| format!("{}: {m}", saved.name))?;
         }
+        self.pipe.coupling_stress = s.coupling_stress.into();
         self.walls = s.walls;
         self.wall_run = s.wall_run;
         let pipe = &mut self.pipe;
@@ -304,64 +314,6 @@ impl Simulation {
         self.shear_steps = s.shear_steps;
         Ok(())
     }
-}
-
-/// The slots of `list` with their pairs named by global particle ids.
-fn by_ids(list: &PairList, w: &World) -> Vec<PairSlot> {
-    (0..list.len())
-        .map(|p| {
-            let s = list.slot(p);
-            PairSlot {
-                i: w.id[s.i as usize],
-                j: w.id[s.j as usize],
-                ..s
-            }
-        })
-        .collect()
-}
-
-/// The rolling histories of `list` as the checkpoint's records.
-fn rolls(list: &PairList) -> Vec<RollSlot> {
-    list.roll
-        .iter()
-        .map(|&torque| RollSlot { torque })
-        .collect()
-}
-
-/// Fill `list` with saved slots (pairs by global ids, mapped through `local`) and their
-/// rolling histories, and rebuild its row and column indexes; the saved pairs must be in the
-/// engine's order.
-fn install(
-    list: &mut PairList,
-    mut slots: Vec<PairSlot>,
-    roll: Vec<RollSlot>,
-    builds: u64,
-    local: &[u32],
-    inv_mass: &[f64],
-) -> Result<(), String> {
-    let n = local.len();
-    for p in slots.iter_mut() {
-        let (i, j) = (local.get(p.i as usize), local.get(p.j as usize));
-        match (i, j) {
-            (Some(&i), Some(&j)) => (p.i, p.j) = (i, j),
-            _ => return Err(format!("pair ({}, {}) names a missing particle", p.i, p.j)),
-        }
-    }
-    let sorted = slots
-        .windows(2)
-        .all(|q| (q[0].i, q[0].j) < (q[1].i, q[1].j));
-    if !sorted || slots.iter().any(|p| p.i >= p.j) {
-        return Err("the pair list is not in the engine's (i < j, sorted) order".into());
-    }
-    if roll.len() != if list.rolling { slots.len() } else { 0 } {
-        return Err("rolling histories do not match the pairs".into());
-    }
-    if inv_mass.len() != n {
-        return Err("masses of another particle count".into());
-    }
-    list.restore_pairs(inv_mass, &slots, &roll);
-    list.builds = builds;
-    Ok(())
 }
 
 /// The payload of checkpoint bytes whose header and checksum hold.

@@ -10,7 +10,7 @@
 //! pair order, exactly as one pair at a time would.
 
 use super::contact::ContactLaw;
-use super::loads::{Reaction, ReactionList};
+use super::loads::{ParticleLoads, Reaction, ReactionList};
 use super::neighbour::{PairList, PairsMut};
 use super::pair_batch::{
     get3, lanes_of, respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES,
@@ -62,22 +62,56 @@ impl ContactSums {
     }
 }
 
-/// Compute every pair's force and the contact sums (reduced in chunk order into `total`).
-/// With `full` false only what the stress controller and the blow-up check need is summed
-/// (the diagonal of Σ f ⊗ l, contacts, stiffnesses, largest overlap); with `full` also the
-/// off-diagonal stress, the elastic energy and the overlaps (for a sample).
+/// The contact pass of the step behind one object: the only part of the step compiled once
+/// per contact law (`LawForces<L>` for each `L`); the rest of the step is compiled once.
+pub trait ContactForces: Send + Sync {
+    /// `pair_forces` with this law.
+    fn pair_forces(
+        &self,
+        w: &World,
+        list: &mut PairList,
+        loads: &mut ParticleLoads,
+        partial: &mut Vec<ContactSums>,
+        dt: f64,
+        full: bool,
+    ) -> ContactSums;
+}
+
+/// A contact law as the step's contact pass.
+pub struct LawForces<L: ContactLaw>(pub L);
+
+impl<L: ContactLaw> ContactForces for LawForces<L> {
+    fn pair_forces(
+        &self,
+        w: &World,
+        list: &mut PairList,
+        loads: &mut ParticleLoads,
+        partial: &mut Vec<ContactSums>,
+        dt: f64,
+        full: bool,
+    ) -> ContactSums {
+        pair_forces(&self.0, w, list, loads, partial, dt, full)
+    }
+}
+
+/// Compute every pair's force, the per-particle contact loads (into `loads`) and the contact
+/// sums (reduced in chunk order into `total`). With `full` false only what the stress
+/// controller and the blow-up check need is summed (the diagonal of Σ f ⊗ l, contacts,
+/// stiffnesses, largest overlap); with `full` also the off-diagonal stress, the elastic
+/// energy and the overlaps (for a sample).
 pub fn pair_forces<L: ContactLaw>(
     law: &L,
     w: &World,
     list: &mut PairList,
+    loads: &mut ParticleLoads,
     partial: &mut Vec<ContactSums>,
     dt: f64,
     full: bool,
 ) -> ContactSums {
     if full {
-        pair_forces_with::<L, true>(law, w, list, partial, dt)
+        pair_forces_with::<L, true>(law, w, list, loads, partial, dt)
     } else {
-        pair_forces_with::<L, false>(law, w, list, partial, dt)
+        pair_forces_with::<L, false>(law, w, list, loads, partial, dt)
     }
 }
 
@@ -85,13 +119,14 @@ fn pair_forces_with<L: ContactLaw, const FULL: bool>(
     law: &L,
     w: &World,
     list: &mut PairList,
+    loads: &mut ParticleLoads,
     partial: &mut Vec<ContactSums>,
     dt: f64,
 ) -> ContactSums {
     let n = w.len();
     let chunks = n.div_ceil(ROW_CHUNK);
     partial.resize(chunks, ContactSums::default());
-    let (pairs, loads, rows) = list.pairs_mut();
+    let (pairs, rows) = list.pairs_mut();
     assert!(rows.len() == n + 1 && (!L::ROLLING || pairs.roll.len() == pairs.len()));
     loads.prepare(n, chunks);
     let targets = ChunkTargets {

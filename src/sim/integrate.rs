@@ -16,8 +16,10 @@
 //!
 //! Walled cells (`walls`): particles glued to a wall take the wall's rigid velocity (the top
 //! wall's is set by the pipeline's wall stage each step), do not spin and do not enter the
-//! kinetic sums; grains feel the body acceleration g besides F/m.
+//! kinetic sums. Body forces (gravity) are loads like any other (`body_force`): the
+//! integrator reads one force per particle and knows no source of it.
 
+use super::loads::ParticleLoads;
 use super::neighbour::PairList;
 use super::vec3::*;
 use super::world::{World, GRAIN, TOP_WALL};
@@ -70,8 +72,8 @@ impl KineticSums {
 }
 
 /// Force and torque on particle i, summed from the pair outputs (rows, then the transposed
-/// index). The integrator reads the kernel's totals (`PairList::loads`) instead; this is the
-/// independent reference tests compare them with.
+/// index). The integrator reads the kernel's totals (`loads`) instead; this is the
+/// independent reference tests compare them with, and the lubrication films' gather.
 pub fn gather(list: &PairList, radius: f64, i: usize) -> (V3, V3) {
     let mut f = [0.0; 3];
     let mut lever = [0.0; 3];
@@ -123,43 +125,31 @@ fn accel(f: V3, inv_m: f64, v: V3, shear: f64) -> V3 {
     a
 }
 
-/// The fused gather–kick–drift pass; returns the kinetic sums at the full step t. A cell with
-/// walls takes its own compiled variant (wall particles moved rigidly, gravity on the grains);
-/// the periodic cells keep the plain loop.
+/// The fused gather–kick–drift pass from the step's loads; returns the kinetic sums at the
+/// full step t. A cell with walls takes its own compiled variant (wall particles moved
+/// rigidly); the periodic cells keep the plain loop.
 pub fn advance(
     w: &mut World,
-    list: &PairList,
+    loads: &ParticleLoads,
     disp: &mut [V3],
     partial: &mut Vec<KineticSums>,
     dt: f64,
 ) -> KineticSums {
     match w.walls {
-        None => advance_with::<false>(w, list, disp, partial, dt),
-        Some(_) => advance_with::<true>(w, list, disp, partial, dt),
-    }
-}
-
-/// Acceleration of a grain: `accel` plus the body acceleration g of a walled cell.
-#[inline(always)]
-fn accel_g<const WALLS: bool>(f: V3, inv_m: f64, v: V3, shear: f64, g: V3) -> V3 {
-    let a = accel(f, inv_m, v, shear);
-    if WALLS {
-        add(a, g)
-    } else {
-        a
+        None => advance_with::<false>(w, loads, disp, partial, dt),
+        Some(_) => advance_with::<true>(w, loads, disp, partial, dt),
     }
 }
 
 fn advance_with<const WALLS: bool>(
     w: &mut World,
-    list: &PairList,
+    loads: &ParticleLoads,
     disp: &mut [V3],
     partial: &mut Vec<KineticSums>,
     dt: f64,
 ) -> KineticSums {
     let n = w.len();
     let motion = w.walls.unwrap_or_default();
-    let g = motion.gravity;
     let kind = &w.kind[..];
     assert!(
         !WALLS || kind.len() == n,
@@ -170,7 +160,7 @@ fn advance_with<const WALLS: bool>(
     let shear = w.shear_rate;
     let cell = w.cell.clone();
     let (radius, inv_mass, inv_inertia) = (&w.radius[..], &w.inv_mass[..], &w.inv_inertia[..]);
-    let (force, torque) = (&list.loads.force[..], &list.loads.torque[..]);
+    let (force, torque) = (&loads.force[..], &loads.torque[..]);
     assert!(
         force.len() == n && torque.len() == n,
         "loads of another world"
@@ -187,7 +177,7 @@ fn advance_with<const WALLS: bool>(
         .for_each(|(c, (((((pos, vel), omega), vel_pred), disp), out))| {
             // Local copies of the step's constants (kept in registers, not re-read through the
             // closure's captures after every store).
-            let (cell, shear, h, dt, g, motion) = (cell.clone(), shear, h, dt, g, motion);
+            let (cell, shear, h, dt, motion) = (cell.clone(), shear, h, dt, motion);
             // The chunk's rows of every per-particle array, all of one length: the loop below
             // then indexes without bounds checks.
             let first = c * PARTICLE_CHUNK;
@@ -228,7 +218,7 @@ fn advance_with<const WALLS: bool>(
                 let (im, ii) = (inv_mass[k], inv_inertia[k]);
                 let v_half = vel[k];
                 // v(t) from v(t − Δt/2); the SLLOD term uses the latest v'_y.
-                let v_full = axpy(v_half, h, accel_g::<WALLS>(f, im, v_half, shear, g));
+                let v_full = axpy(v_half, h, accel(f, im, v_half, shear));
                 let w_full = axpy(omega[k], h * ii, t);
                 // Only the normal kinetic stresses and the energy are needed each step (barostat,
                 // relaxation checks); the full tensor comes from `kinetic_now` at samples.
@@ -237,10 +227,10 @@ fn advance_with<const WALLS: bool>(
                     s.mvv[a][a] += m * v_full[a] * v_full[a];
                 }
                 s.rot_energy += 0.5 / ii * norm2(w_full);
-                let v_new = axpy(v_full, h, accel_g::<WALLS>(f, im, v_full, shear, g));
+                let v_new = axpy(v_full, h, accel(f, im, v_full, shear));
                 vel[k] = v_new;
                 omega[k] = axpy(w_full, h * ii, t);
-                vel_pred[k] = axpy(v_new, h, accel_g::<WALLS>(f, im, v_new, shear, g));
+                vel_pred[k] = axpy(v_new, h, accel(f, im, v_new, shear));
                 let p0 = pos[k];
                 let step = scale(v_new, dt);
                 let mut p = add(p0, step);
@@ -271,9 +261,8 @@ fn advance_with<const WALLS: bool>(
 }
 
 /// The kinetic sums at the current full step, without advancing (for a sample on demand).
-pub fn kinetic_now(w: &World, list: &PairList, dt: f64) -> KineticSums {
+pub fn kinetic_now(w: &World, loads: &ParticleLoads, dt: f64) -> KineticSums {
     let h = 0.5 * dt;
-    let g = w.walls.map_or([0.0; 3], |m| m.gravity);
     let shear = w.shear_rate;
     let chunks: Vec<KineticSums> = (0..w.len().div_ceil(PARTICLE_CHUNK))
         .into_par_iter()
@@ -283,8 +272,8 @@ pub fn kinetic_now(w: &World, list: &PairList, dt: f64) -> KineticSums {
                 if !w.is_grain(i) {
                     continue;
                 }
-                let (f, t) = (list.loads.force[i], list.loads.torque[i]);
-                let a = add(accel(f, w.inv_mass[i], w.vel[i], shear), g);
+                let (f, t) = (loads.force[i], loads.torque[i]);
+                let a = accel(f, w.inv_mass[i], w.vel[i], shear);
                 let v_full = axpy(w.vel[i], h, a);
                 let w_full = axpy(w.omega[i], h * w.inv_inertia[i], t);
                 accumulate(

@@ -5,33 +5,33 @@
 //! tangential lubrication forces and the rolling/twisting torques of every pair with surface
 //! gap h < cutoff·a (`contact::lubricated_pair`), in parallel with the contact list.
 //!
+//! It is a `Coupling` of the step (`coupling`): the step calls it after each contact-list
+//! build and before each re-sort, and asks it for its loads, stress parts and time-step
+//! bounds; its state goes into checkpoints through `save`/`restore`.
+//!
 //! Pairs of this list reuse the contact list's arrays, so `integrate::gather` sums them into
-//! per-particle loads (the list's own `loads`, then added to the contact loads the
-//! integrator reads): `force` is the force on i; the two torques are encoded exactly as
+//! per-particle loads (added to the step's coupling loads): `force` is the force on i; the two torques are encoded exactly as
 //! lever = (T_i + T_j)/(R_i + R_j) and roll = T_i − R_i·lever, so that the gather's
 //! R_i·lever + roll = T_i and R_j·lever − roll = T_j. `xi` holds the Maxwell normal force as a
 //! vector f·n on i (its sign flips with the pair's orientation, like the force). The history
 //! is carried across rebuilds and re-sorts keyed by the global particle ids (a sorted merge),
 //! so this stage never touches the contact list's own carry-over.
 //!
-//! With `fluid.drag = "stokes"` the stage also adds the one-body Stokes drag and torque of
-//! every sphere relative to the affine flow (`stokes_drag`) to its loads; without, no drag
-//! code runs (one branch per step, outside the particle loop).
-//!
 //! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
 //! lubrication forces, reduced per fixed chunk of pairs (deterministic whatever the threads).
 
 use super::contact::lubricated_pair::{LubricatedNormal, LubricationSums, PairState};
+use super::contact::lubrication::Lubrication;
 use super::contact::lubrication::LubricationResponse;
 use super::contact::maxwell::MaxwellNormal;
+use super::coupling::{lightest_sphere, Coupling, CouplingStress, LoadsMut, COUPLING_DT_SAFETY};
 use super::integrate::gather;
-use super::loads::ParticleLoads;
 use super::neighbour::{PairList, PairsMut};
-use super::params::{ElasticModel, NormalLubricationScheme, SimParams, SuspensionParams};
-use super::simulation::SimError;
-use super::stokes_drag::StokesDrag;
+use super::params::{ElasticModel, NormalLubricationScheme, SimParams};
+use super::saved_pairs::{state_codec, SavedPairs};
 use super::vec3::*;
 use super::world::World;
+use bincode::Options;
 use rayon::prelude::*;
 
 /// Lubrication sums of one chunk of pairs (and, reduced, of the whole list).
@@ -116,17 +116,29 @@ pub struct LubricationStage {
     saved: bool,
     /// Sums of the last evaluation.
     pub totals: LubricationTotals,
-    /// One-body Stokes drag relative to the affine flow, added to the loads (`None`: off).
-    pub drag: Option<StokesDrag>,
+    /// Grain density ρs, kg/m³ (the mass of the lightest sphere in the time-step bound).
+    pub density: f64,
+    /// The list's reach 2 R_max + its skin, m, once computed after a build (the radii change
+    /// only through an invalidation, which rebuilds): the per-step margin check reads it.
+    reach: Option<f64>,
+}
+
+/// The stage between two steps, as a checkpoint stores it (see `sim::checkpoint`).
+#[derive(serde::Serialize, serde::Deserialize)]
+struct SavedStage {
+    pairs: SavedPairs,
+    totals: LubricationTotals,
 }
 
 impl LubricationStage {
-    /// A stage for radii up to `r_max`, listing pairs with h < cutoff·a + `margin`.
+    /// A stage for radii up to `r_max` and grains of density `density`, listing pairs with
+    /// h < cutoff·a + `margin`.
     pub fn new(
         law: LubricatedNormal,
         scheme: NormalLubricationScheme,
         r_max: f64,
         margin: f64,
+        density: f64,
     ) -> LubricationStage {
         LubricationStage {
             list: PairList::new(law.lubrication.cutoff * r_max + margin, true),
@@ -137,20 +149,9 @@ impl LubricationStage {
             carried: Vec::new(),
             saved: false,
             totals: LubricationTotals::default(),
-            drag: None,
+            density,
+            reach: None,
         }
-    }
-
-    /// The same stage with the one-body Stokes drag `drag` added to its loads.
-    pub fn with_drag(mut self, drag: Option<StokesDrag>) -> LubricationStage {
-        self.drag = drag;
-        self
-    }
-
-    /// Whether the list must be rebuilt: a pair may have crossed the margin (`max_disp` the
-    /// largest peculiar displacement since the build, `affine` the accumulated |γ̇|Δt + |ε̇|Δt).
-    pub fn needs_rebuild(&self, w: &World, max_disp: f64, affine: f64) -> bool {
-        2.0 * max_disp + affine * self.list.reach(w) > self.margin
     }
 
     /// Keep the Maxwell forces of the current pairs by global ids (call before the world is
@@ -183,6 +184,7 @@ impl LubricationStage {
     pub fn build(&mut self, w: &World) {
         self.save_history(w);
         self.list.build(w);
+        self.reach = Some(self.list.reach(w));
         if !self.carried.is_empty() {
             let list = &mut self.list;
             for p in 0..list.len() {
@@ -202,71 +204,127 @@ impl LubricationStage {
 
     /// Evaluate every listed pair: forces into the pair outputs, the sums into `totals`.
     pub fn forces(&mut self, w: &World, dt: f64) {
+        match self.scheme {
+            NormalLubricationScheme::Maxwell => self.forces_with::<true>(w, dt),
+            NormalLubricationScheme::Explicit => self.forces_with::<false>(w, dt),
+        }
+    }
+
+    fn forces_with<const MAXWELL: bool>(&mut self, w: &World, dt: f64) {
         let m = self.list.len();
         let chunks = m.div_ceil(LUB_PAIR_CHUNK);
         self.partial.resize(chunks, LubricationTotals::default());
-        let (law, scheme) = (&self.law, self.scheme);
+        let law = &self.law;
         self.list.pairs_mut().0.par_ranges(
             LUB_PAIR_CHUNK,
             &mut self.partial,
-            &|pairs, out: &mut LubricationTotals| {
-                *out = match scheme {
-                    NormalLubricationScheme::Maxwell => chunk::<true>(law, w, pairs, dt),
-                    NormalLubricationScheme::Explicit => chunk::<false>(law, w, pairs, dt),
-                }
-            },
+            &|pairs, out: &mut LubricationTotals| *out = chunk::<MAXWELL>(law, w, pairs, dt),
         );
         let mut total = LubricationTotals::default();
         for p in &self.partial {
             total.add(p);
         }
         self.totals = total;
-        self.gather_loads(w);
     }
 
-    /// Per-particle lubrication force and torque into `list.loads`, each summed over its
-    /// pairs in a fixed order (`integrate::gather`), parallel over particles.
-    fn gather_loads(&mut self, w: &World) {
-        let n = w.len();
-        let mut force = std::mem::take(&mut self.list.loads.force);
-        let mut torque = std::mem::take(&mut self.list.loads.torque);
+    /// Add each particle's lubrication force and torque of the last evaluation to `loads`,
+    /// summed over its pairs in a fixed order (`integrate::gather`), parallel over particles.
+    pub fn add_pair_loads(&self, w: &World, loads: LoadsMut<'_>) {
         let list = &self.list;
-        force.resize(n, [0.0; 3]);
-        torque.resize(n, [0.0; 3]);
-        force
-            .par_iter_mut()
-            .zip(torque.par_iter_mut())
-            .enumerate()
-            .with_min_len(LOAD_MIN_LEN)
-            .for_each(|(i, (f, t))| (*f, *t) = gather(list, w.radius[i], i));
-        if let Some(drag) = &self.drag {
-            drag.add_loads(
-                &w.radius,
-                &w.vel,
-                &w.omega,
-                w.shear_rate,
-                &mut force,
-                &mut torque,
-            );
-        }
-        self.list.loads.force = force;
-        self.list.loads.torque = torque;
-    }
-
-    /// Add the lubrication loads of the last evaluation to `loads` (the contact totals).
-    pub fn add_loads(&self, loads: &mut ParticleLoads) {
-        let (f, t) = (&self.list.loads.force, &self.list.loads.torque);
-        assert_eq!(loads.force.len(), f.len(), "loads of another world");
         loads
             .force
             .par_iter_mut()
             .zip(loads.torque.par_iter_mut())
-            .zip(f.par_iter().zip(t.par_iter()))
+            .enumerate()
             .with_min_len(LOAD_MIN_LEN)
-            .for_each(|((fc, tc), (fl, tl))| {
-                *fc = add(*fc, *fl);
-                *tc = add(*tc, *tl);
+            .for_each(|(i, (f, t))| {
+                let (fi, ti) = gather(list, w.radius[i], i);
+                *f = add(*f, fi);
+                *t = add(*t, ti);
             });
+    }
+}
+
+impl Coupling for LubricationStage {
+    fn name(&self) -> &'static str {
+        "lubrication"
+    }
+
+    /// The network bound of the lightest sphere's explicit terms (sheet §1.7 per pair,
+    /// `LUBRICATED_NEIGHBOURS_AT_FLOOR` pairs at the floor: the damping matrix is Σ_p P_p,
+    /// ‖·‖ ≤ Z max‖P_p‖).
+    fn explicit_rate(&self, w: &World) -> f64 {
+        let (r, m) = lightest_sphere(w, self.density);
+        let lim = self.law.lubrication.explicit_limits(r, r, m, m);
+        // Each limit is 2/rate; the rates of the three explicit terms of one pair add up.
+        let pair_rate = 2.0 / lim.tangential + 2.0 / lim.rolling + 2.0 / lim.twisting;
+        LUBRICATED_NEIGHBOURS_AT_FLOOR * pair_rate
+    }
+
+    /// The Maxwell spring's own explicit bound 2√(m*/k_n) for the lightest pair.
+    fn timestep_limit(&self, w: &World) -> f64 {
+        let (_, m) = lightest_sphere(w, self.density);
+        COUPLING_DT_SAFETY * self.law.maxwell.spring_dt_limit(0.5 * m)
+    }
+
+    fn before_resort(&mut self, w: &World) {
+        self.save_history(w);
+    }
+
+    fn after_rebuild(&mut self, w: &World) {
+        self.build(w);
+    }
+
+    /// A pair may have crossed the margin.
+    fn needs_rebuild(&self, w: &World, max_disp: f64, affine: f64) -> bool {
+        let reach = self.reach.unwrap_or_else(|| self.list.reach(w));
+        2.0 * max_disp + affine * reach > self.margin
+    }
+
+    fn add_loads(&mut self, w: &World, dt: f64, loads: LoadsMut<'_>) {
+        self.forces(w, dt);
+        self.add_pair_loads(w, loads);
+    }
+
+    fn stress(&self) -> CouplingStress {
+        CouplingStress {
+            lub_normal: self.totals.split.normal_fl,
+            lub_shear: self.totals.split.shear_fl,
+            stiffness_yy: self.totals.stiffness_yy,
+            stiffness_iso: self.totals.stiffness_iso,
+            ..Default::default()
+        }
+    }
+
+    fn pairs(&self) -> usize {
+        self.totals.pairs as usize
+    }
+
+    /// Every slot of the film list (the Maxwell force vector in `xi`, the last force, lever
+    /// and rolling torque) by global ids, its build count and the sums of its last evaluation
+    /// (the barostat reads them at the next step).
+    fn save(&self, w: &World) -> Vec<u8> {
+        let saved = SavedStage {
+            pairs: SavedPairs::of(&self.list, w),
+            totals: self.totals,
+        };
+        // Plain numbers into memory: bincode fails only on maps and size limits, neither here.
+        state_codec()
+            .serialize(&saved)
+            .expect("the lubrication films encode")
+    }
+
+    fn restore(&mut self, bytes: &[u8], local: &[u32], inv_mass: &[f64]) -> Result<(), String> {
+        let saved: SavedStage = state_codec()
+            .deserialize(bytes)
+            .map_err(|e| format!("lubrication films do not decode: {e}"))?;
+        saved
+            .pairs
+            .install(&mut self.list, local, inv_mass)
+            .map_err(|m| format!("lubrication list: {m}"))?;
+        self.totals = saved.totals;
+        self.reach = None;
+        Ok(())
     }
 }
 
@@ -362,9 +420,6 @@ fn chunk<const MAXWELL: bool>(
 /// ε = 0.01 with all terms on (300 spheres, Iv = 0.1, examples/scenes/shear_suspension.toml:
 /// blew up at Δt = 8.8e-6 s, Z = 2; ran at 4.7e-6 s; this bound gives 3.4e-6 s).
 pub const LUBRICATED_NEIGHBOURS_AT_FLOOR: f64 = 4.0;
-/// Fraction of the bound above that Δt takes, and of the Maxwell spring's own explicit bound
-/// 2√(m*/k_n) (`MaxwellNormal::spring_dt_limit`).
-pub const LUBRICATION_DT_SAFETY: f64 = 0.8;
 
 /// Spring stiffness k_n of the Maxwell element, N/m: the contact's kn for linear springs;
 /// E·a (a the mean radius) for Hertz–Mindlin, which equals Yade's sphere–sphere kn (sheet §1.2).
@@ -377,59 +432,13 @@ pub fn maxwell_stiffness(params: &SimParams) -> f64 {
     }
 }
 
-/// The lubricated normal law of a suspension.
+/// The lubricated normal law of `lubrication` between the scene's grains.
 pub fn lubricated_normal(
     params: &SimParams,
-    s: &SuspensionParams,
-) -> Result<LubricatedNormal, SimError> {
+    lubrication: Lubrication,
+) -> Result<LubricatedNormal, String> {
     Ok(LubricatedNormal {
-        lubrication: s.lubrication,
-        maxwell: MaxwellNormal::new(maxwell_stiffness(params)).map_err(SimError::BadParams)?,
+        lubrication,
+        maxwell: MaxwellNormal::new(maxwell_stiffness(params))?,
     })
-}
-
-/// Largest Δt the explicit lubrication terms allow for spheres of these radii (density ρs):
-/// `LUBRICATION_DT_SAFETY` times the network bound of the lightest pair (sheet §1.7 per pair,
-/// `LUBRICATED_NEIGHBOURS_AT_FLOOR` for the network, plus the one-body drag's own rate when
-/// it acts: the damping matrix is Σ_p P_p + D, ‖·‖ ≤ Z max‖P_p‖ + ‖D‖) or the Maxwell
-/// spring's; ∞ without fluid.
-pub fn timestep_limit(params: &SimParams, radii: &[f64]) -> Result<f64, SimError> {
-    let Some(s) = &params.suspension else {
-        return Ok(f64::INFINITY);
-    };
-    let law = lubricated_normal(params, s)?;
-    let r = radii.iter().cloned().fold(f64::INFINITY, f64::min);
-    let m = params.particles.density * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
-    let lim = s.lubrication.explicit_limits(r, r, m, m);
-    // Each limit is 2/rate; the rates of the three explicit terms of one pair add up.
-    let pair_rate = 2.0 / lim.tangential + 2.0 / lim.rolling + 2.0 / lim.twisting;
-    // The drag's larger rate is the rotational one, 10π η d/m (`StokesDrag::rates`).
-    let drag_rate = s.drag.map_or(0.0, |d| {
-        let (t, r) = d.rates(m, 2.0 * r);
-        t.max(r)
-    });
-    let network = 2.0 / (LUBRICATED_NEIGHBOURS_AT_FLOOR * pair_rate + drag_rate);
-    let bound = network.min(law.maxwell.spring_dt_limit(0.5 * m));
-    Ok(LUBRICATION_DT_SAFETY * bound)
-}
-
-/// A fresh lubrication stage for world `w` (no history), or `None` for dry grains.
-pub fn stage_for(
-    params: &SimParams,
-    w: &World,
-    margin: f64,
-) -> Result<Option<LubricationStage>, SimError> {
-    let Some(s) = &params.suspension else {
-        return Ok(None);
-    };
-    let r_max = w.radius.iter().cloned().fold(0.0, f64::max);
-    Ok(Some(
-        LubricationStage::new(
-            lubricated_normal(params, s)?,
-            s.normal_scheme,
-            r_max,
-            margin,
-        )
-        .with_drag(s.drag),
-    ))
 }

@@ -12,9 +12,12 @@
 
 pub mod barostat;
 pub mod blowup;
+pub mod body_force;
 pub mod cell;
 pub mod checkpoint;
 pub mod contact;
+pub mod coupling;
+pub mod fluid_couplings;
 pub mod forces;
 pub mod integrate;
 pub mod loads;
@@ -24,11 +27,13 @@ pub mod neighbour_levels;
 pub mod packing;
 pub mod pair_batch;
 pub mod params;
+pub mod periodic_shear;
 pub mod pipeline;
 pub mod prepare;
 pub mod presets;
 pub mod rattlers;
 pub mod rng;
+pub mod saved_pairs;
 pub mod simulation;
 pub mod stokes_drag;
 pub mod timestep;
@@ -39,4 +44,6 @@ pub mod walls;
 pub mod world;
 
 pub use params::*;
-pub use simulation::{PrepReport, Sample, ShearReport, SimError, Simulation};
+pub use simulation::{
+    PrepReport, Sample, ShearObserver, ShearPlan, ShearReport, SimError, Simulation,
+};

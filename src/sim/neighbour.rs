@@ -18,7 +18,6 @@
 
 use super::cell::{wrap_coord, LeesEdwardsCell};
 use super::contact::EffectiveMass;
-use super::loads::ParticleLoads;
 use super::neighbour_levels::{self as levels, LevelGrids};
 use super::vec3::*;
 use super::world::World;
@@ -98,9 +97,6 @@ pub struct PairList {
     pub col_pair: Vec<u32>,
     /// Rebuilds so far.
     pub builds: u64,
-    /// Force and torque totals per particle of the last force evaluation (the kernel's
-    /// output beside the pairs; renamed with the particles on a re-sort).
-    pub loads: ParticleLoads,
     cand: Vec<u32>,
     cand_len: Vec<u32>,
     cap: usize,
@@ -254,7 +250,7 @@ impl PairList {
 
     /// Re-sort the particles of `w` in cell order (for memory locality), renaming the history.
     /// Call `build` right after.
-    pub fn resort(&mut self, w: &mut World) {
+    pub fn resort(&mut self, w: &mut World) -> Option<Vec<u32>> {
         let n = w.len();
         let order: Vec<u32> = match Grid::new(&w.cell, self.reach(w)) {
             Some(grid) => {
@@ -265,16 +261,16 @@ impl PairList {
                 self.levels.bin(w, self.skin);
                 self.levels.fine_order(w)
             }
-            None => return,
+            None => return None,
         };
         let mut rank = vec![0u32; n];
         for (new, &old) in order.iter().enumerate() {
             rank[old as usize] = new as u32;
         }
         w.permute(&order);
-        self.loads.permute(&order);
         self.collect_carried(Some(&rank));
         self.renamed = true;
+        Some(order)
     }
 
     /// Rebuild the list for the current positions, keeping the history of touching pairs.
@@ -482,8 +478,8 @@ impl PairList {
         self.carried.clear();
     }
 
-    /// Mutable views of every pair's arrays, and the per-particle loads beside them.
-    pub fn pairs_mut(&mut self) -> (PairsMut<'_>, &mut ParticleLoads, &[u32]) {
+    /// Mutable views of every pair's arrays, and the row starts.
+    pub fn pairs_mut(&mut self) -> (PairsMut<'_>, &[u32]) {
         let pairs = PairsMut {
             i: &self.i,
             j: &self.j,
@@ -494,7 +490,7 @@ impl PairList {
             lever: &mut self.lever,
             roll: &mut self.roll,
         };
-        (pairs, &mut self.loads, &self.row_start)
+        (pairs, &self.row_start)
     }
 
     /// Pair `p` as a record.
@@ -513,7 +509,7 @@ impl PairList {
     /// rolling histories (one per slot when `rolling`, else none), rebuilding the row and
     /// column indices and the effective masses (from the `n` inverse masses; a checkpoint
     /// load).
-    pub(super) fn restore_pairs(
+    pub(crate) fn restore_pairs(
         &mut self,
         inv_mass: &[f64],
         slots: &[PairSlot],

@@ -13,8 +13,9 @@ pub struct SimParams {
     pub cell: CellParams,
     pub control: ControlParams,
     pub run: RunParams,
-    /// A viscous interstitial fluid with lubrication between near neighbours (issue 6);
-    /// `None` for dry grains (no lubrication code runs, and the scene hash is unchanged).
+    /// A viscous interstitial fluid: lubrication between near neighbours (issue 6) and/or the
+    /// one-body drag; `None` for dry grains (no fluid code runs, and the scene hash is
+    /// unchanged).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub suspension: Option<SuspensionParams>,
 }
@@ -31,13 +32,17 @@ pub enum NormalLubricationScheme {
     Explicit,
 }
 
-/// A dense viscous suspension: the fluid and the lubrication between near neighbours.
+/// A viscous suspension: the fluid, the lubrication between near neighbours and the
+/// one-body drag, each a coupling of its own (`fluid_couplings`); at least one acts.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SuspensionParams {
     /// Fluid density ρ_f, kg/m³ (reported; no buoyancy acts in a periodic cell).
     pub fluid_density: f64,
-    /// The lubrication units (viscosity, tangential law, torques, roughness, cut-off).
-    pub lubrication: crate::sim::contact::lubrication::Lubrication,
+    /// The lubrication units (viscosity, tangential law, torques, roughness, cut-off);
+    /// `None` without `[lubrication]` (serialised as before when present, so scene hashes
+    /// of lubricated scenes are unchanged).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lubrication: Option<crate::sim::contact::lubrication::Lubrication>,
     #[serde(default)]
     pub normal_scheme: NormalLubricationScheme,
     /// One-body Stokes drag and torque relative to the affine flow (`fluid.drag = "stokes"`,
@@ -166,6 +171,17 @@ pub enum CellKind {
     PeriodicShear,
     /// Planar shear between two rough walls of glued particles normal to y (periodic in x, z).
     WallShear(WallShearParams),
+}
+
+impl SimParams {
+    /// The body acceleration of the grains, m/s² (the scene's `[gravity]`; zero in the
+    /// periodic cell).
+    pub fn gravity(&self) -> [f64; 3] {
+        match &self.cell.kind {
+            CellKind::WallShear(wp) => wp.gravity,
+            CellKind::PeriodicShear => [0.0; 3],
+        }
+    }
 }
 
 /// How the top wall is driven along x.

@@ -1,17 +1,24 @@
 //! The step pipeline: only scratch buffers and bookkeeping, no physics parameters. A step is
 //! a short list of timed stages — integrate (gather, kick, drift), cell (LE offset and stress
-//! control), neighbours (rebuild when the skin is used up, re-sort now and then), forces.
+//! control), neighbours (rebuild when the skin is used up, re-sort now and then), forces
+//! (contacts, then the couplings, then the body forces, all into the step's own load store).
+//!
+//! Only the contact pass depends on the contact law (`forces::ContactForces`, one object per
+//! law); the step itself is compiled once. Couplings plug in through `coupling::Coupling`:
+//! the step holds them as a list and calls their hooks, and never names one.
 
 use super::barostat::Barostat;
-use super::contact::ContactLaw;
-use super::forces::{pair_forces, ContactSums};
+use super::body_force::BodyForce;
+use super::coupling::{Coupling, CouplingStress, LoadsMut};
+use super::forces::{ContactForces, ContactSums};
 use super::integrate::{advance, kinetic_now, KineticSums};
-use super::lubrication_stage::LubricationStage;
+use super::loads::ParticleLoads;
 use super::neighbour::PairList;
 use super::simulation::SimError;
-use super::vec3::V3;
+use super::vec3::*;
 use super::walls::{drive_top_wall, WallControl, WallSums};
 use super::world::World;
+use rayon::prelude::*;
 use std::time::Instant;
 
 /// Re-sort the particles by cell every this many list builds (memory locality).
@@ -20,6 +27,8 @@ pub const RESORT_EVERY_BUILDS: u64 = 20;
 pub const BLOWUP_OVERLAP_RATIO: f64 = 0.2;
 /// Below this fraction of the target pressure the isotropic controller compresses at its cap.
 pub const PREP_GAS_FRACTION: f64 = 0.1;
+/// Particles per parallel task of the coupling-load passes (amortises rayon's task overhead).
+const LOAD_MIN_LEN: usize = 256;
 
 /// What moves the cell edges during a step.
 #[derive(Clone, Copy, Debug)]
@@ -46,8 +55,19 @@ pub struct StageTimes {
     pub forces: f64,
 }
 
+/// Per-particle force and torque of the couplings, summed in registration order before they
+/// are added to the contact loads.
+#[derive(Debug, Default)]
+struct CouplingLoads {
+    force: Vec<V3>,
+    torque: Vec<V3>,
+}
+
 pub struct Pipeline {
     pub list: PairList,
+    /// The step's load store: per-particle force and torque totals of the last evaluation
+    /// (contacts, couplings, body forces), which the integrator reads.
+    pub loads: ParticleLoads,
     /// Peculiar displacement of each particle since the last build, m.
     pub(super) disp: Vec<V3>,
     contact_partial: Vec<ContactSums>,
@@ -73,15 +93,21 @@ pub struct Pipeline {
     /// Wall forces and motion since the last reset (walled cells only).
     pub wall_sums: WallSums,
     pub times: StageTimes,
-    /// The lubrication list and kernel of a suspension (`None` for dry grains: every pass
-    /// then runs exactly the dry code).
-    pub lub: Option<LubricationStage>,
+    /// The couplings of the scene (none for dry grains: every pass then runs exactly the dry
+    /// code).
+    pub couplings: Vec<Box<dyn Coupling>>,
+    coupling_loads: CouplingLoads,
+    /// The couplings' stress parts and stiffness at the last evaluation.
+    pub coupling_stress: CouplingStress,
+    /// Gravity on the grains (none in the periodic cell).
+    pub body: BodyForce,
 }
 
 impl Pipeline {
     pub fn new(skin: f64, rolling: bool) -> Pipeline {
         Pipeline {
             list: PairList::new(skin, rolling),
+            loads: ParticleLoads::default(),
             disp: Vec::new(),
             contact_partial: Vec::new(),
             kinetic_partial: Vec::new(),
@@ -96,8 +122,18 @@ impl Pipeline {
             solid_volume: 0.0,
             wall_sums: WallSums::default(),
             times: StageTimes::default(),
-            lub: None,
+            couplings: Vec::new(),
+            coupling_loads: CouplingLoads::default(),
+            coupling_stress: CouplingStress::default(),
+            body: BodyForce::default(),
         }
+    }
+
+    /// Replace the couplings (fresh ones, or none while the grains are packed dry); their
+    /// stress parts start from zero.
+    pub fn set_couplings(&mut self, couplings: Vec<Box<dyn Coupling>>) {
+        self.couplings = couplings;
+        self.coupling_stress = CouplingStress::default();
     }
 
     /// The world was changed from outside: rebuild and recompute forces before the next step.
@@ -113,10 +149,10 @@ impl Pipeline {
         self.resort_requested = true;
     }
 
-    /// Make sure the pair list holds the forces of the current positions.
-    pub fn ensure_forces<L: ContactLaw>(
+    /// Make sure the load store holds the forces of the current positions.
+    pub fn ensure_forces(
         &mut self,
-        law: &L,
+        forces: &dyn ContactForces,
         w: &mut World,
         dt: f64,
     ) -> Result<(), SimError> {
@@ -124,51 +160,52 @@ impl Pipeline {
             w.reset_predictions();
             self.solid_volume = w.solid_volume();
             if self.resort_requested {
-                self.save_lubrication_history(w);
-                self.list.resort(w);
+                self.resort(w);
                 self.resort_requested = false;
             }
             self.rebuild(w, false);
-            self.forces(law, w, dt, true)?;
+            self.forces(forces, w, dt, true)?;
             self.forces_valid = true;
         }
         Ok(())
     }
 
     /// Re-sort the particles by cell and rebuild the list now (history carried over).
-    pub fn resort_now<L: ContactLaw>(
+    pub fn resort_now(
         &mut self,
-        law: &L,
+        forces: &dyn ContactForces,
         w: &mut World,
         dt: f64,
     ) -> Result<(), SimError> {
-        self.ensure_forces(law, w, dt)?;
-        self.save_lubrication_history(w);
-        self.list.resort(w);
+        self.ensure_forces(forces, w, dt)?;
+        self.resort(w);
         self.list.build(w);
-        if let Some(l) = self.lub.as_mut() {
-            l.build(w);
+        for c in self.couplings.iter_mut() {
+            c.after_rebuild(w);
         }
         self.disp.clear();
         self.disp.resize(w.len(), [0.0; 3]);
         Ok(())
     }
 
-    /// Keep the lubrication history by global ids before the particles are re-sorted.
-    fn save_lubrication_history(&mut self, w: &World) {
-        if let Some(l) = self.lub.as_mut() {
-            l.save_history(w);
+    /// Sort the particles by cell: the couplings keep their histories by global ids first,
+    /// the load store is renamed with the particles.
+    fn resort(&mut self, w: &mut World) {
+        for c in self.couplings.iter_mut() {
+            c.before_resort(w);
+        }
+        if let Some(order) = self.list.resort(w) {
+            self.loads.permute(&order);
         }
     }
 
     fn rebuild(&mut self, w: &mut World, allow_resort: bool) {
         if allow_resort && self.list.builds % RESORT_EVERY_BUILDS == 0 {
-            self.save_lubrication_history(w);
-            self.list.resort(w);
+            self.resort(w);
         }
         self.list.build(w);
-        if let Some(l) = self.lub.as_mut() {
-            l.build(w);
+        for c in self.couplings.iter_mut() {
+            c.after_rebuild(w);
         }
         self.reach = None;
         self.disp.clear();
@@ -177,17 +214,28 @@ impl Pipeline {
         self.dilation_since = 0.0;
     }
 
-    fn forces<L: ContactLaw>(
+    /// The forces stage: contacts into the load store, then the couplings' loads, then the
+    /// body forces.
+    fn forces(
         &mut self,
-        law: &L,
+        forces: &dyn ContactForces,
         w: &World,
         dt: f64,
         full: bool,
     ) -> Result<(), SimError> {
-        self.contact = pair_forces(law, w, &mut self.list, &mut self.contact_partial, dt, full);
-        if let Some(l) = self.lub.as_mut() {
-            l.forces(w, dt);
-            l.add_loads(&mut self.list.loads);
+        self.contact = forces.pair_forces(
+            w,
+            &mut self.list,
+            &mut self.loads,
+            &mut self.contact_partial,
+            dt,
+            full,
+        );
+        if !self.couplings.is_empty() {
+            self.coupling_forces(w, dt);
+        }
+        if self.body.acts() {
+            self.body.add_loads(w, &mut self.loads.force);
         }
         if self.contact.max_overlap_ratio > BLOWUP_OVERLAP_RATIO {
             let p = self.contact.max_overlap_pair;
@@ -204,24 +252,65 @@ impl Pipeline {
         Ok(())
     }
 
+    /// Every coupling's loads, summed per particle in registration order, then added to the
+    /// contact loads; their stress parts summed likewise.
+    fn coupling_forces(&mut self, w: &World, dt: f64) {
+        let n = w.len();
+        let cl = &mut self.coupling_loads;
+        cl.force.clear();
+        cl.force.resize(n, [0.0; 3]);
+        cl.torque.clear();
+        cl.torque.resize(n, [0.0; 3]);
+        let mut stress = CouplingStress::default();
+        for c in self.couplings.iter_mut() {
+            c.add_loads(
+                w,
+                dt,
+                LoadsMut {
+                    force: &mut cl.force,
+                    torque: &mut cl.torque,
+                },
+            );
+            stress.add(&c.stress());
+        }
+        self.coupling_stress = stress;
+        assert_eq!(self.loads.force.len(), n, "loads of another world");
+        self.loads
+            .force
+            .par_iter_mut()
+            .zip(self.loads.torque.par_iter_mut())
+            .zip(cl.force.par_iter().zip(cl.torque.par_iter()))
+            .with_min_len(LOAD_MIN_LEN)
+            .for_each(|((fc, tc), (fl, tl))| {
+                *fc = add(*fc, *fl);
+                *tc = add(*tc, *tl);
+            });
+    }
+
     /// Advance the world by one step under `control`; `measure` = sum the full contact
     /// measurement (the step before a sample), else only what the controller needs.
-    pub fn step<L: ContactLaw>(
+    pub fn step(
         &mut self,
-        law: &L,
+        forces: &dyn ContactForces,
         w: &mut World,
         dt: f64,
         control: &Control,
         measure: bool,
     ) -> Result<(), SimError> {
-        self.ensure_forces(law, w, dt)?;
+        self.ensure_forces(forces, w, dt)?;
         let t0 = Instant::now();
         if let Control::Walls(ctl) = control {
-            let f = drive_top_wall(ctl, w, &self.list, dt)?;
+            let f = drive_top_wall(ctl, w, &self.loads, dt)?;
             let v = w.walls.map_or([0.0; 3], |m| m.top_velocity);
             self.wall_sums.add(f, v, dt);
         }
-        let kin = advance(w, &self.list, &mut self.disp, &mut self.kinetic_partial, dt);
+        let kin = advance(
+            w,
+            &self.loads,
+            &mut self.disp,
+            &mut self.kinetic_partial,
+            dt,
+        );
         self.kinetic = kin;
         if kin.bad != usize::MAX {
             return Err(SimError::BlowUp {
@@ -244,15 +333,16 @@ impl Pipeline {
         let reach = *self.reach.get_or_insert_with(|| self.list.reach(w));
         let moved = 2.0 * kin.max_disp2.sqrt() + (self.strain_since + self.dilation_since) * reach;
         let affine = self.strain_since + self.dilation_since;
-        let lub_moved = self
-            .lub
-            .as_ref()
-            .is_some_and(|l| l.needs_rebuild(w, kin.max_disp2.sqrt(), affine));
-        if moved > self.list.skin || lub_moved {
+        let max_disp = kin.max_disp2.sqrt();
+        let coupling_moved = self
+            .couplings
+            .iter()
+            .any(|c| c.needs_rebuild(w, max_disp, affine));
+        if moved > self.list.skin || coupling_moved {
             self.rebuild(w, true);
         }
         let t3 = Instant::now();
-        self.forces(law, w, dt, measure)?;
+        self.forces(forces, w, dt, measure)?;
         let t4 = Instant::now();
         self.times.integrate += (t1 - t0).as_secs_f64();
         self.times.cell += (t2 - t1).as_secs_f64();
@@ -261,34 +351,31 @@ impl Pipeline {
         Ok(())
     }
 
-    /// Total compression-positive stress (contact + lubrication + kinetic) of the last
+    /// Total compression-positive stress (contact + couplings + kinetic) of the last
     /// measured time, Pa.
     pub fn stress(&self, w: &World) -> [[f64; 3]; 3] {
         let v = w.cell.volume();
-        let lub = self.lub.as_ref().map(|l| l.totals.fl()).unwrap_or_default();
+        let fluid = self.coupling_stress.fl();
         let mut s = [[0.0; 3]; 3];
         for a in 0..3 {
             for b in 0..3 {
-                s[a][b] = (self.contact.fl[a][b] + lub[a][b] + self.kinetic.mvv[a][b]) / v;
+                s[a][b] = (self.contact.fl[a][b] + fluid[a][b] + self.kinetic.mvv[a][b]) / v;
             }
         }
         s
     }
 
-    /// The kinetic sums at the current full step (a sample on demand); the contact list's
-    /// loads already hold the lubrication loads.
+    /// The kinetic sums at the current full step (a sample on demand), from the load store.
     pub fn kinetic_now(&self, w: &World, dt: f64) -> KineticSums {
-        kinetic_now(w, &self.list, dt)
+        kinetic_now(w, &self.loads, dt)
     }
 
-    /// Stiffness sums (σyy, isotropic) of the contacts plus the lubrication films, N·m.
+    /// Stiffness sums (σyy, isotropic) of the contacts plus the couplings, N·m.
     fn stiffness_sums(&self) -> (f64, f64) {
-        let (yy, iso) = self.lub.as_ref().map_or((0.0, 0.0), |l| {
-            (l.totals.stiffness_yy, l.totals.stiffness_iso)
-        });
+        let c = &self.coupling_stress;
         (
-            self.contact.stiffness_yy + yy,
-            self.contact.stiffness_iso + iso,
+            self.contact.stiffness_yy + c.stiffness_yy,
+            self.contact.stiffness_iso + c.stiffness_iso,
         )
     }
 

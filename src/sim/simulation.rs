@@ -1,12 +1,14 @@
 //! The public face of the engine: build a world from `SimParams`, prepare a packing,
 //! shear it, and receive `Sample`s. Preparation lives in `prepare`, the step in `pipeline`.
 
-use super::barostat::Barostat;
 use super::blowup::EnergyGuard;
+use super::body_force::BodyForce;
 use super::contact::ContactModel;
-use super::lubrication_stage::{stage_for, timestep_limit};
+use super::coupling::COUPLING_DT_SAFETY;
+use super::fluid_couplings::couplings_for;
+use super::forces::{ContactForces, LawForces};
 use super::packing::Packing;
-use super::params::{CellKind, SimParams, Target};
+use super::params::{CellKind, SimParams};
 use super::pipeline::{Control, Pipeline, StageTimes};
 use super::prepare::{insert_random, validate};
 use super::timestep::collision_time;
@@ -40,6 +42,9 @@ pub struct Sample {
     /// lubrication forces, Pa (zero for dry grains).
     pub stress_lub_normal: [[f64; 3]; 3],
     pub stress_lub_shear: [[f64; 3]; 3],
+    /// Fluid-pressure part (pore-pressure couplings; zero without one), Pa.
+    #[serde(default)]
+    pub stress_fluid: [[f64; 3]; 3],
     /// Solid volume fraction φ.
     pub solid_fraction: f64,
     /// Mean number of contacts per particle (touching pairs ×2 / N).
@@ -71,14 +76,15 @@ pub struct Sample {
 }
 
 impl Sample {
-    /// Total compression-positive stress (contact + lubrication + kinetic), Pa.
+    /// Total compression-positive stress (contact + lubrication + fluid + kinetic), Pa.
     pub fn stress(&self) -> [[f64; 3]; 3] {
         let mut s = self.stress_contact;
         for a in 0..3 {
             for b in 0..3 {
                 s[a][b] += self.stress_kinetic[a][b]
                     + self.stress_lub_normal[a][b]
-                    + self.stress_lub_shear[a][b];
+                    + self.stress_lub_shear[a][b]
+                    + self.stress_fluid[a][b];
             }
         }
         s
@@ -142,13 +148,21 @@ impl std::fmt::Display for SimError {
 
 impl std::error::Error for SimError {}
 
-/// Run `$body` inside the thread pool with `$law` bound to the concrete contact law (the model
-/// is matched once here, never in the pair loop) and the pipeline, world and Δt borrowed.
+/// Run `$body` inside the thread pool with the contact pass, the pipeline, the world and Δt
+/// borrowed.
 macro_rules! in_pool {
-    ($sim:expr, |$pipe:ident, $world:ident, $law:ident, $dt:ident| $body:expr) => {{
-        let Simulation { pool, pipe: $pipe, world: $world, model, dt, .. } = $sim;
+    ($sim:expr, |$pipe:ident, $world:ident, $forces:ident, $dt:ident| $body:expr) => {{
+        let Simulation {
+            pool,
+            pipe: $pipe,
+            world: $world,
+            forces,
+            dt,
+            ..
+        } = $sim;
         let $dt = *dt;
-        pool.install(|| with_contact_law!(*model, $law => $body))
+        let $forces: &dyn ContactForces = &**forces;
+        pool.install(|| $body)
     }};
 }
 
@@ -158,6 +172,8 @@ pub struct Simulation {
     pub(super) world: World,
     pub(super) pipe: Pipeline,
     pub(super) model: ContactModel,
+    /// The contact pass of `model` (the law matched once, here, never in the pair loop).
+    forces: Box<dyn ContactForces>,
     pool: rayon::ThreadPool,
     pub(super) dt: f64,
     pub(super) t_c: f64,
@@ -173,15 +189,18 @@ pub struct Simulation {
     guard: Option<EnergyGuard>,
 }
 
-/// What a shear phase reports besides its end: each sample, and a checkpoint now and then.
+/// What a shear phase reports besides its end, for every cell kind: the state between the
+/// steps of a sample interval (walled cells take several per sample for their profiles), each
+/// sample with the simulation at that moment, and a checkpoint now and then.
 pub trait ShearObserver {
-    /// A sample of the cell (every `sample_strain`).
-    fn sample(&mut self, s: &Sample);
-    /// The simulation at a checkpoint (every `checkpoint_strain`, right after a sample).
-    fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError>;
-    /// The simulation right after each sample, before a checkpoint (outputs that keep their
-    /// own cadence, e.g. particle snapshots); by default nothing.
-    fn after_sample(&mut self, _sim: &Simulation) -> Result<(), SimError> {
+    /// The state between two steps of a sample interval (`ShearPlan::snapshots` per sample,
+    /// the last at the sample); by default nothing.
+    fn snapshot(&mut self, _w: &World, _list: &super::neighbour::PairList) {}
+    /// A sample of the cell, and the simulation right after it (outputs that keep their own
+    /// cadence, e.g. particle snapshots, read it).
+    fn sample(&mut self, s: &Sample, sim: &Simulation) -> Result<(), SimError>;
+    /// The simulation at a checkpoint (right after a sample).
+    fn checkpoint(&mut self, _sim: &Simulation) -> Result<(), SimError> {
         Ok(())
     }
 }
@@ -190,12 +209,43 @@ pub trait ShearObserver {
 struct SampleFn<'a>(&'a mut dyn FnMut(&Sample));
 
 impl ShearObserver for SampleFn<'_> {
-    fn sample(&mut self, s: &Sample) {
-        (self.0)(s)
-    }
-    fn checkpoint(&mut self, _sim: &Simulation) -> Result<(), SimError> {
+    fn sample(&mut self, s: &Sample, _sim: &Simulation) -> Result<(), SimError> {
+        (self.0)(s);
         Ok(())
     }
+}
+
+/// How long a shear phase lasts and how often it reports.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShearPlan {
+    /// Shear strain of the whole shear phase, counted from its start (a simulation restored
+    /// from a checkpoint goes on where it stopped).
+    pub strain: f64,
+    /// Strain between samples.
+    pub sample_strain: f64,
+    /// Strain between checkpoints (∞ for none; none at the very end).
+    pub checkpoint_strain: f64,
+    /// Observer snapshots per sample interval, evenly spaced, the last at the sample.
+    pub snapshots: u64,
+}
+
+/// The cell kind's side of the one shear loop (`Simulation::shear`): how long the next
+/// sample interval is, what drives the cell, what a sample is, and when a checkpoint is due.
+/// Intervals follow from the saved shear-phase state alone, so an interrupted and resumed
+/// run samples and checkpoints on the same steps.
+pub(super) trait ShearDrive {
+    /// Steps of the next sample interval; 0 when the phase is over.
+    fn next_interval(&mut self, sim: &Simulation) -> u64;
+    /// What moves the cell during the interval.
+    fn control(&self) -> Control;
+    /// Called before the interval's first step.
+    fn begin_interval(&mut self, _sim: &mut Simulation) {}
+    /// The interval of `steps` is over: advance the shear-phase clocks, take the sample.
+    fn end_interval(&mut self, sim: &mut Simulation, steps: u64) -> Result<Sample, SimError>;
+    /// Whether a checkpoint is due after the interval that began at strain `before`.
+    fn checkpoint_due(&self, sim: &Simulation, before: f64) -> bool;
+    /// The energy bound of this phase.
+    fn energy_guard(&self, sim: &Simulation) -> EnergyGuard;
 }
 
 impl Simulation {
@@ -216,15 +266,22 @@ impl Simulation {
     pub fn with_world(params: &SimParams, world: World) -> Result<Simulation, SimError> {
         validate(params)?;
         let model = ContactModel::new(&params.contact).map_err(SimError::BadParams)?;
+        let forces: Box<dyn ContactForces> =
+            with_contact_law!(model, law => Box::new(LawForces(law)));
         let pool = build_pool(params.run.threads)?;
+        let mut pipe = Pipeline::new(
+            SKIN_FRACTION * params.particles.diameter,
+            params.contact.any_rolling(),
+        );
+        pipe.body = BodyForce {
+            gravity: params.gravity(),
+        };
         let mut sim = Simulation {
             params: params.clone(),
-            pipe: Pipeline::new(
-                SKIN_FRACTION * params.particles.diameter,
-                params.contact.any_rolling(),
-            ),
+            pipe,
             world,
             model,
+            forces,
             pool,
             dt: 0.0,
             t_c: 0.0,
@@ -235,14 +292,15 @@ impl Simulation {
             wall_run: None,
             guard: None,
         };
-        sim.reset_lubrication()?;
-        sim.derive_timestep()?;
+        sim.reset_couplings()?;
+        sim.derive_timestep();
         Ok(sim)
     }
 
-    /// Δt = run.timestep_fraction × t_c, or less if the explicit lubrication terms need it
-    /// (`lubrication_stage::timestep_limit`).
-    fn derive_timestep(&mut self) -> Result<(), SimError> {
+    /// Δt = run.timestep_fraction × t_c, or less if the couplings need it: Δt ≤
+    /// `COUPLING_DT_SAFETY` · 2/Σ (explicit damping rates) and each coupling's own bound
+    /// (see `coupling`).
+    fn derive_timestep(&mut self) {
         self.t_c = collision_time(
             &self.model,
             &self.params,
@@ -250,29 +308,46 @@ impl Simulation {
             &self.world.species,
         );
         self.dt = self.params.run.timestep_fraction * self.t_c;
-        self.dt = self
-            .dt
-            .min(timestep_limit(&self.params, &self.world.radius)?);
-        Ok(())
+        let w = &self.world;
+        let couplings = &self.pipe.couplings;
+        let rate: f64 = couplings
+            .iter()
+            .fold(0.0, |sum, c| sum + c.explicit_rate(w));
+        if rate > 0.0 {
+            self.dt = self.dt.min(COUPLING_DT_SAFETY * (2.0 / rate));
+        }
+        for c in couplings {
+            self.dt = self.dt.min(c.timestep_limit(w));
+        }
     }
 
-    /// A fresh lubrication stage for the current world. Dry grains have none and keep their
-    /// pipeline as it is (no extra force evaluation: a dry run is the same as without fluid
-    /// code, step for step).
-    fn reset_lubrication(&mut self) -> Result<(), SimError> {
+    /// Fresh couplings for the current world (`fluid_couplings`). Dry grains have none and
+    /// keep their pipeline as it is (no extra force evaluation: a dry run is the same as
+    /// without fluid code, step for step).
+    fn reset_couplings(&mut self) -> Result<(), SimError> {
         if self.params.suspension.is_none() {
             return Ok(());
         }
         let margin = self.pipe.list.skin;
-        self.pipe.lub = stage_for(&self.params, &self.world, margin)?;
+        let couplings =
+            couplings_for(&self.params, &self.world, margin).map_err(SimError::BadParams)?;
+        self.pipe.set_couplings(couplings);
         self.pipe.invalidate();
         Ok(())
     }
 
-    /// Whether lubrication acts (the scene has a suspension and the grains are not being
+    /// Whether lubrication acts (the scene has `[lubrication]` and the grains are not being
     /// packed).
     pub fn lubricated(&self) -> bool {
-        self.pipe.lub.is_some()
+        self.pipe
+            .couplings
+            .iter()
+            .any(|c| c.name() == "lubrication")
+    }
+
+    /// The names of the couplings acting now (none for dry grains and during preparation).
+    pub fn coupling_names(&self) -> Vec<&'static str> {
+        self.pipe.couplings.iter().map(|c| c.name()).collect()
     }
 
     /// Particle-steps per second of `steps` shear steps at the scene's rate (benchmarks;
@@ -286,10 +361,7 @@ impl Simulation {
 
     /// Pairs inside the lubrication cut-off at the last force evaluation (0 for dry grains).
     pub fn lubrication_pair_count(&self) -> usize {
-        self.pipe
-            .lub
-            .as_ref()
-            .map_or(0, |l| l.totals.pairs as usize)
+        self.pipe.couplings.iter().map(|c| c.pairs()).sum()
     }
 
     /// Number of particles.
@@ -334,6 +406,11 @@ impl Simulation {
     pub fn pair_list(&self) -> &super::neighbour::PairList {
         &self.pipe.list
     }
+    /// The step's load store: per-particle force and torque totals of the last evaluation
+    /// (contacts, couplings, body forces).
+    pub fn loads(&self) -> &super::loads::ParticleLoads {
+        &self.pipe.loads
+    }
     /// Whether the pair list holds the forces of the current state (not after a change from
     /// outside, e.g. a loaded packing, until the next step or sample).
     pub fn forces_current(&self) -> bool {
@@ -351,10 +428,10 @@ impl Simulation {
     /// Advance `steps` steps under `control` inside the thread pool.
     pub(super) fn advance(&mut self, steps: u64, control: Control) -> Result<(), SimError> {
         let guard = self.guard;
-        in_pool!(self, |pipe, world, law, dt| {
+        in_pool!(self, |pipe, world, forces, dt| {
             // The last step sums the full measurement: a sample may follow.
             for k in 0..steps {
-                pipe.step(&law, world, dt, &control, k + 1 == steps)?;
+                pipe.step(forces, world, dt, &control, k + 1 == steps)?;
                 if let Some(g) = &guard {
                     g.check(&pipe.kinetic, world)?;
                 }
@@ -366,8 +443,8 @@ impl Simulation {
     /// Re-sort the particles in cell order and rebuild the pair list now (tests of the
     /// history carry-over; the pipeline also does it every `RESORT_EVERY_BUILDS` builds).
     pub fn resort_now(&mut self) -> Result<(), SimError> {
-        in_pool!(self, |pipe, world, law, dt| pipe
-            .resort_now(&law, world, dt))
+        in_pool!(self, |pipe, world, forces, dt| pipe
+            .resort_now(forces, world, dt))
     }
 
     /// Advance `steps` steps at fixed cell edges and the current shear rate (tests, tools).
@@ -382,9 +459,9 @@ impl Simulation {
         if self.walls.is_some() {
             return super::wall_shear::prepare_walls(self);
         }
-        self.pipe.lub = None;
+        self.pipe.set_couplings(Vec::new());
         let report = super::prepare::prepare(self);
-        self.reset_lubrication()?;
+        self.reset_couplings()?;
         report
     }
 
@@ -414,14 +491,15 @@ impl Simulation {
         }
         self.world = w;
         self.pipe.invalidate_and_resort();
-        self.reset_lubrication()?;
-        self.derive_timestep()
+        self.reset_couplings()?;
+        self.derive_timestep();
+        Ok(())
     }
 
     /// The measurement of the current state (forces are computed first if the world changed).
     pub fn sample_now(&mut self) -> Result<Sample, SimError> {
-        in_pool!(self, |pipe, world, law, dt| pipe
-            .ensure_forces(&law, world, dt))?;
+        in_pool!(self, |pipe, world, forces, dt| pipe
+            .ensure_forces(forces, world, dt))?;
         let kin = self
             .pool
             .install(|| self.pipe.kinetic_now(&self.world, self.dt));
@@ -454,15 +532,14 @@ impl Simulation {
             elastic_energy: c.elastic_energy,
             ..Default::default()
         };
-        let lub = self.pipe.lub.as_ref().map(|l| l.totals.split);
+        let parts = &self.pipe.coupling_stress;
         for a in 0..3 {
             for b in 0..3 {
                 sample.stress_contact[a][b] = c.fl[a][b] / v;
                 sample.stress_kinetic[a][b] = kin.mvv[a][b] / v;
-                if let Some(l) = &lub {
-                    sample.stress_lub_normal[a][b] = l.normal_fl[a][b] / v;
-                    sample.stress_lub_shear[a][b] = l.shear_fl[a][b] / v;
-                }
+                sample.stress_lub_normal[a][b] = parts.lub_normal[a][b] / v;
+                sample.stress_lub_shear[a][b] = parts.lub_shear[a][b] / v;
+                sample.stress_fluid[a][b] = parts.fluid[a][b] / v;
             }
         }
         Ok(sample)
@@ -480,14 +557,21 @@ impl Simulation {
         sample_strain: f64,
         on_sample: &mut dyn FnMut(&Sample),
     ) -> Result<ShearReport, SimError> {
-        let step_strain = self.params.control.shear_rate * self.dt;
-        let steps = (strain / step_strain).round();
-        self.shear(
-            steps + self.shear_steps as f64,
+        let total = if self.walls.is_some() {
+            // The wall cell's strain is measured (the top wall's displacement over the gap).
+            self.shear_strain + strain
+        } else {
+            // Whole steps at the imposed rate from where the shear phase is now.
+            let step_strain = self.params.control.shear_rate * self.dt;
+            ((strain / step_strain).round() + self.shear_steps as f64) * step_strain
+        };
+        let plan = ShearPlan {
+            strain: total,
             sample_strain,
-            f64::INFINITY,
-            &mut SampleFn(on_sample),
-        )
+            checkpoint_strain: f64::INFINITY,
+            snapshots: 1,
+        };
+        self.shear(&plan, &mut SampleFn(on_sample))
     }
 
     /// Shear until the shear phase has lasted `strain` in all (counted from its start, so a
@@ -502,67 +586,38 @@ impl Simulation {
         checkpoint_strain: f64,
         observer: &mut dyn ShearObserver,
     ) -> Result<ShearReport, SimError> {
-        let step_strain = self.params.control.shear_rate * self.dt;
-        self.shear(
-            (strain / step_strain).round(),
+        let plan = ShearPlan {
+            strain,
             sample_strain,
             checkpoint_strain,
-            observer,
-        )
+            snapshots: 1,
+        };
+        self.shear(&plan, observer)
     }
 
-    /// The shear loop up to `total` shear-phase steps (a float: NaN/inf are refused below).
-    fn shear(
+    /// The one shear loop of every cell kind: sample intervals as the cell's drive plans them
+    /// (`periodic_shear`, `wall_shear`), observer snapshots within each, a sample after each,
+    /// a checkpoint when due, and the energy bound (`blowup`) checked after every step.
+    pub fn shear(
         &mut self,
-        total: f64,
-        sample_strain: f64,
-        checkpoint_strain: f64,
+        plan: &ShearPlan,
         observer: &mut dyn ShearObserver,
     ) -> Result<ShearReport, SimError> {
-        let strain = total * self.params.control.shear_rate * self.dt;
-        let rate = self.params.control.shear_rate;
-        if !(rate > 0.0 && rate.is_finite()) {
+        if !(plan.strain >= 0.0 && plan.sample_strain > 0.0) {
             return Err(SimError::BadParams(format!(
-                "control.shear_rate must be positive to shear (got {rate})"
+                "run.strain must be ≥ 0 and run.sample_strain > 0 (got {}, {})",
+                plan.strain, plan.sample_strain
             )));
         }
-        if !(strain >= 0.0 && sample_strain > 0.0) {
-            return Err(SimError::BadParams(format!(
-                "run.strain must be ≥ 0 and run.sample_strain > 0 (got {strain}, {sample_strain})"
-            )));
-        }
-        if self.world.shear_rate != rate {
-            // Peculiar velocities unchanged: the lab velocities take the affine profile γ̇ y.
-            self.world.shear_rate = rate;
-            self.pipe.invalidate();
-        }
-        let control = match self.params.control.target {
-            Target::Pressure(p) => {
-                let d = self.params.particles.diameter;
-                let rho = self.params.particles.density;
-                Control::NormalStress(Barostat {
-                    gain: self.params.control.pressure_gain,
-                    target: p,
-                    rate_cap: SHEAR_DILATION_CAP * (p / rho).sqrt() / d,
-                    density: rho,
-                    stiffness_smoothing: super::barostat::STIFFNESS_SMOOTHING_STRAIN / rate,
-                })
-            }
-            Target::SolidFraction(_) => Control::Fixed,
+        let mut drive: Box<dyn ShearDrive> = if self.walls.is_some() {
+            Box::new(super::wall_shear::WallShearDrive::new(self, plan)?)
+        } else {
+            Box::new(super::periodic_shear::PeriodicDrive::new(self, plan)?)
         };
         let start = Instant::now();
-        let step_strain = rate * self.dt;
-        let total = total as u64;
-        let every = ((sample_strain / step_strain).round() as u64).max(1);
-        let samples_per_checkpoint = (checkpoint_strain / (every as f64 * step_strain)).round();
-        let checkpoint_every = every.saturating_mul((samples_per_checkpoint as u64).max(1));
         let first = self.shear_steps;
-        self.guard = Some(EnergyGuard::for_shear(
-            &self.world,
-            &self.pipe,
-            &self.params,
-        ));
-        let result = self.shear_loop(total, every, checkpoint_every, control, observer);
+        self.guard = Some(drive.energy_guard(self));
+        let result = self.shear_loop(drive.as_mut(), plan.snapshots, observer);
         self.guard = None;
         result?;
         Ok(ShearReport {
@@ -573,28 +628,28 @@ impl Simulation {
 
     fn shear_loop(
         &mut self,
-        total: u64,
-        every: u64,
-        checkpoint_every: u64,
-        control: Control,
+        drive: &mut dyn ShearDrive,
+        snapshots: u64,
         observer: &mut dyn ShearObserver,
     ) -> Result<(), SimError> {
-        let step_strain = self.world.shear_rate * self.dt;
-        while self.shear_steps < total {
-            // Chunks end on multiples of `every` counted from the start of the shear phase.
-            let k = (every - self.shear_steps % every).min(total - self.shear_steps);
-            self.advance(k, control)?;
-            self.shear_steps += k;
-            self.shear_time += k as f64 * self.dt;
-            self.shear_strain += k as f64 * step_strain;
-            let s = self.sample_now()?;
-            observer.sample(&s);
-            observer.after_sample(self)?;
-            if self.shear_steps % checkpoint_every == 0 && self.shear_steps < total {
+        loop {
+            let steps = drive.next_interval(self);
+            if steps == 0 {
+                return Ok(());
+            }
+            let before = self.shear_strain;
+            let parts = snapshots.clamp(1, steps);
+            drive.begin_interval(self);
+            for k in 0..parts {
+                self.advance(steps * (k + 1) / parts - steps * k / parts, drive.control())?;
+                observer.snapshot(&self.world, &self.pipe.list);
+            }
+            let s = drive.end_interval(self, steps)?;
+            observer.sample(&s, self)?;
+            if drive.checkpoint_due(self, before) {
                 observer.checkpoint(self)?;
             }
         }
-        Ok(())
     }
 }
 

@@ -17,10 +17,13 @@
 //! dE'/dt = −γ̇ V σ_xy − Σ F_drag·v' − (pair dissipation), makes the measured contact +
 //! lubrication + kinetic shear stress carry the drag dissipation in steady state.
 //!
-//! Explicit like the other lubrication terms (velocities of the last half step); its rates
-//! enter the time-step bound of `lubrication_stage::timestep_limit`.
+//! A coupling of the step of its own (`StokesDragCoupling`), with or without lubrication.
+//! Explicit like the lubrication terms (velocities of the last half step); its larger rate
+//! enters the step's explicit time-step bound (`coupling`).
 
+use super::coupling::{lightest_sphere, Coupling, LoadsMut};
 use super::vec3::{add, V3};
+use super::world::World;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -106,6 +109,37 @@ impl StokesDrag {
 
 /// Particles per parallel task of the drag pass (amortises rayon's task overhead).
 const DRAG_MIN_LEN: usize = 256;
+
+/// The one-body drag as a coupling of the step, for grains of density `density`, kg/m³.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StokesDragCoupling {
+    pub drag: StokesDrag,
+    pub density: f64,
+}
+
+impl Coupling for StokesDragCoupling {
+    fn name(&self) -> &'static str {
+        "stokes-drag"
+    }
+
+    /// The larger relaxation rate of the lightest sphere, the rotational one 10π η d/m.
+    fn explicit_rate(&self, w: &World) -> f64 {
+        let (r, m) = lightest_sphere(w, self.density);
+        let (t, r) = self.drag.rates(m, 2.0 * r);
+        t.max(r)
+    }
+
+    fn add_loads(&mut self, w: &World, _dt: f64, loads: LoadsMut<'_>) {
+        self.drag.add_loads(
+            &w.radius,
+            &w.vel,
+            &w.omega,
+            w.shear_rate,
+            loads.force,
+            loads.torque,
+        );
+    }
+}
 
 #[cfg(test)]
 mod tests {

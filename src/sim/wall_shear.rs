@@ -19,14 +19,14 @@
 //! gap, which also bounds the run's duration if the cell jams), and at most
 //! `FORCE_DRIVE_MAX_INTERVAL_INERTIAL` inertial times long (the start-up from rest).
 
-use super::neighbour::PairList;
+use super::blowup::EnergyGuard;
 use super::params::{WallDrive, WallLoad, WallShearParams};
 use super::pipeline::Control;
 use super::prepare::{
     PREP_CHECK_STEPS, PREP_KE_TOL, PREP_MAX_INERTIAL_TIMES, PREP_RELAX_COLLISION_TIMES,
     PREP_VOLUME_RATE,
 };
-use super::simulation::{PrepReport, Sample, ShearReport, SimError, Simulation};
+use super::simulation::{PrepReport, Sample, ShearDrive, ShearPlan, SimError, Simulation};
 use super::walls::{WallControl, WallLayout, WallNormal, WallSums, WALL_SPEED_CAP};
 use super::world::World;
 use crate::measure::wall_fluctuations::fluctuations;
@@ -216,17 +216,6 @@ fn sample_walls(
     Ok(s)
 }
 
-/// What the shear phase of a wall-shear cell reports: profile snapshots, samples, and a
-/// checkpoint now and then.
-pub trait WallShearObserver {
-    /// The state between two steps of a sample interval (several per sample).
-    fn snapshot(&mut self, w: &World, list: &PairList);
-    /// A sample of the cell, with the world and the pair list at that moment.
-    fn sample(&mut self, s: &Sample, w: &World, list: &PairList);
-    /// The simulation at a checkpoint (right after a sample).
-    fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError>;
-}
-
 /// The shear-phase state of a wall-shear run that is not in the world: the gap at the start
 /// of shear (the strain's unit) and the planned wall speed of the next sample interval
 /// (set from the last interval's wall velocity under a force drive). Checkpointed.
@@ -243,48 +232,56 @@ impl Simulation {
     pub fn wall_layout(&self) -> Option<WallLayout> {
         self.walls
     }
+}
 
-    /// Shear a wall-shear cell until the shear phase has lasted `strain` in all (top-wall
-    /// displacement / gap at the start of shear; counted from that start, so a simulation
-    /// restored from a checkpoint goes on where it stopped), calling the observer's
-    /// `snapshot` `snapshots` times per sample interval (evenly spaced, the last at the
-    /// sample; the hook the coarse-grained profiles hang on), `sample` every ~`sample_strain`,
-    /// and `checkpoint` right after the sample that crosses each multiple of
-    /// `checkpoint_strain` (none at the very end). Interval lengths follow from the saved
-    /// shear-phase state alone, so an interrupted and resumed run samples on the same steps.
-    pub fn run_wall_shear(
-        &mut self,
-        strain: f64,
-        sample_strain: f64,
-        snapshots: u64,
-        checkpoint_strain: f64,
-        observer: &mut dyn WallShearObserver,
-    ) -> Result<ShearReport, SimError> {
-        let (wp, lay) = wall_setup(self)?;
-        if !(strain >= 0.0 && sample_strain > 0.0) {
-            return Err(SimError::BadParams(format!(
-                "run.strain must be ≥ 0 and run.sample_strain > 0 (got {strain}, {sample_strain})"
-            )));
-        }
-        let rho = self.params.particles.density;
-        let d = self.params.particles.diameter;
+/// The wall-shear cell's side of the shear loop (`simulation::ShearDrive`): the top wall
+/// driven at the scene's velocity or force; the strain is the top wall's displacement over
+/// the gap at the start of shear; the sample intervals follow the planned wall speed (see the
+/// module doc), and a checkpoint comes right after the sample that crosses each multiple of
+/// `checkpoint_strain` (none at the very end).
+pub(super) struct WallShearDrive {
+    drive: WallDrive,
+    ctl: WallControl,
+    lay: WallLayout,
+    strain: f64,
+    sample_strain: f64,
+    checkpoint_strain: f64,
+    /// Slowest planned wall speed, m/s: the imposed one, or the floor of a force drive.
+    floor: f64,
+    /// The phase ends after this long even if the cell jams (force drive), s.
+    time_limit: f64,
+    /// Longest sample interval, s.
+    max_interval: f64,
+    /// The energy bound's velocity scale: the imposed wall speed, or under a force drive the
+    /// wall speed of an inertial number 1 across the gap, m/s; and the normal stress, Pa.
+    v_scale: f64,
+    stress_scale: f64,
+}
+
+impl WallShearDrive {
+    pub(super) fn new(sim: &mut Simulation, plan: &ShearPlan) -> Result<WallShearDrive, SimError> {
+        let (wp, lay) = wall_setup(sim)?;
+        let rho = sim.params.particles.density;
+        let d = sim.params.particles.diameter;
         let ctl = WallControl {
             drive: wp.drive,
             normal: normal_control(wp.load, rho),
             layout: lay,
         };
-        let gap0 = match self.wall_run {
+        let gap0 = match sim.wall_run {
             Some(r) => r.gap0,
-            None => gap(&self.world, &lay),
+            None => gap(&sim.world, &lay),
         };
-        let start = Instant::now();
-        let first = self.shear_steps;
         // Planned wall speed of an interval: the imposed one, or the last measured one.
-        let floor = match wp.drive {
-            WallDrive::Velocity(u) => u.abs(),
+        let (floor, max_interval, v_scale) = match wp.drive {
+            WallDrive::Velocity(u) => (u.abs(), f64::INFINITY, u.abs()),
             WallDrive::Force(f) => {
                 let tau = (f * lay.per_wall as f64 / lay.area).abs();
-                FORCE_DRIVE_MIN_INERTIAL * gap0 / d * (tau / rho).sqrt()
+                (
+                    FORCE_DRIVE_MIN_INERTIAL * gap0 / d * (tau / rho).sqrt(),
+                    FORCE_DRIVE_MAX_INTERVAL_INERTIAL * d * (rho / tau).sqrt(),
+                    gap0 / d * (tau / rho).sqrt(),
+                )
             }
         };
         if !(floor > 0.0 && floor.is_finite()) {
@@ -292,51 +289,85 @@ impl Simulation {
                 "control.wall_velocity or control.wall_force must be nonzero to shear (planned wall speed {floor})"
             )));
         }
-        let time_limit = strain * gap0 / floor;
-        let max_interval = match wp.drive {
-            WallDrive::Velocity(_) => f64::INFINITY,
-            WallDrive::Force(f) => {
-                let tau = (f * lay.per_wall as f64 / lay.area).abs();
-                FORCE_DRIVE_MAX_INTERVAL_INERTIAL * d * (rho / tau).sqrt()
+        let stress_scale = match wp.load {
+            WallLoad::Pressure(p) => p,
+            // The grains' normal stress on the layer between the wall centre planes.
+            WallLoad::FixedGap => {
+                let layer = lay.area * (top_y(&sim.world) - lay.bottom_y);
+                (sim.pipe.contact.fl[1][1] / layer).max(0.0)
             }
         };
-        let mut run = *self.wall_run.get_or_insert(WallRun { gap0, speed: floor });
-        while self.shear_strain < strain && self.shear_time < time_limit {
-            let interval = (sample_strain * gap0 / run.speed)
-                .min(max_interval)
-                .min(time_limit - self.shear_time);
-            let steps = ((interval / self.dt).round() as u64).max(1);
-            let parts = snapshots.clamp(1, steps);
-            self.pipe.wall_sums = WallSums::default();
-            for k in 0..parts {
-                self.advance(
-                    steps * (k + 1) / parts - steps * k / parts,
-                    Control::Walls(ctl),
-                )?;
-                observer.snapshot(&self.world, &self.pipe.list);
-            }
-            self.shear_steps += steps;
-            let sums = self.pipe.wall_sums;
-            let before = self.shear_strain;
-            self.shear_time += sums.time;
-            self.shear_strain += sums.top_displacement[0] / gap0;
-            let s = sample_walls(self, &lay, &sums)?;
-            run.speed = s.wall_velocity.abs().max(floor);
-            if let WallDrive::Velocity(u) = wp.drive {
-                run.speed = u.abs();
-            }
-            self.wall_run = Some(run);
-            observer.sample(&s, &self.world, &self.pipe.list);
-            let crossed = (self.shear_strain / checkpoint_strain).floor()
-                > (before / checkpoint_strain).floor();
-            let more = self.shear_strain < strain && self.shear_time < time_limit;
-            if crossed && more {
-                observer.checkpoint(self)?;
-            }
-        }
-        Ok(ShearReport {
-            steps: self.shear_steps - first,
-            wall_s: start.elapsed().as_secs_f64(),
+        sim.wall_run.get_or_insert(WallRun { gap0, speed: floor });
+        Ok(WallShearDrive {
+            drive: wp.drive,
+            ctl,
+            lay,
+            strain: plan.strain,
+            sample_strain: plan.sample_strain,
+            checkpoint_strain: plan.checkpoint_strain,
+            floor,
+            time_limit: plan.strain * gap0 / floor,
+            max_interval,
+            v_scale,
+            stress_scale,
         })
+    }
+
+    fn more(&self, sim: &Simulation) -> bool {
+        sim.shear_strain < self.strain && sim.shear_time < self.time_limit
+    }
+
+    fn run(sim: &Simulation) -> WallRun {
+        sim.wall_run.expect("set when the drive was made")
+    }
+}
+
+impl ShearDrive for WallShearDrive {
+    fn next_interval(&mut self, sim: &Simulation) -> u64 {
+        if !self.more(sim) {
+            return 0;
+        }
+        let run = WallShearDrive::run(sim);
+        let interval = (self.sample_strain * run.gap0 / run.speed)
+            .min(self.max_interval)
+            .min(self.time_limit - sim.shear_time);
+        ((interval / sim.dt).round() as u64).max(1)
+    }
+
+    fn control(&self) -> Control {
+        Control::Walls(self.ctl)
+    }
+
+    fn begin_interval(&mut self, sim: &mut Simulation) {
+        sim.pipe.wall_sums = WallSums::default();
+    }
+
+    fn end_interval(&mut self, sim: &mut Simulation, steps: u64) -> Result<Sample, SimError> {
+        let mut run = WallShearDrive::run(sim);
+        sim.shear_steps += steps;
+        let sums = sim.pipe.wall_sums;
+        sim.shear_time += sums.time;
+        sim.shear_strain += sums.top_displacement[0] / run.gap0;
+        let s = sample_walls(sim, &self.lay, &sums)?;
+        run.speed = s.wall_velocity.abs().max(self.floor);
+        if let WallDrive::Velocity(u) = self.drive {
+            run.speed = u.abs();
+        }
+        sim.wall_run = Some(run);
+        Ok(s)
+    }
+
+    fn checkpoint_due(&self, sim: &Simulation, before: f64) -> bool {
+        let cs = self.checkpoint_strain;
+        let crossed = (sim.shear_strain / cs).floor() > (before / cs).floor();
+        crossed && self.more(sim)
+    }
+
+    fn energy_guard(&self, sim: &Simulation) -> EnergyGuard {
+        let rho = sim.params.particles.density;
+        EnergyGuard::new(
+            self.lay.grain_mass,
+            self.v_scale.powi(2) + self.stress_scale / rho,
+        )
     }
 }

@@ -19,7 +19,7 @@
 //! `MIN_HALF_CELL_MARGIN_DIAMETERS` wall diameters below Ly/2.
 
 use super::cell::LeesEdwardsCell;
-use super::neighbour::PairList;
+use super::loads::ParticleLoads;
 use super::params::{SimParams, WallDrive, WallShearParams};
 use super::pipeline::PREP_GAS_FRACTION;
 use super::prepare::{draw_radii, has_species_densities, place_between, INSERT_SOLID_FRACTION};
@@ -189,7 +189,6 @@ pub fn insert_between_walls(
         .sum();
     world.walls = Some(WallMotion {
         top_velocity: [0.0; 3],
-        gravity: wp.gravity,
         bottom_y,
         top_y,
     });
@@ -230,11 +229,11 @@ pub struct WallControl {
 }
 
 /// Contact forces on the bottom and the top wall at the last force evaluation, N.
-pub fn wall_forces(w: &World, list: &PairList) -> [V3; 2] {
+pub fn wall_forces(w: &World, loads: &ParticleLoads) -> [V3; 2] {
     let mut f = [[0.0; 3]; 2];
     for (i, &k) in w.kind.iter().enumerate() {
         if k != GRAIN {
-            let fi = list.loads.force[i];
+            let fi = loads.force[i];
             let slot = usize::from(k == TOP_WALL);
             f[slot] = add(f[slot], fi);
         }
@@ -248,10 +247,10 @@ pub fn wall_forces(w: &World, list: &PairList) -> [V3; 2] {
 pub fn drive_top_wall(
     ctl: &WallControl,
     w: &mut World,
-    list: &PairList,
+    loads: &ParticleLoads,
     dt: f64,
 ) -> Result<[V3; 2], SimError> {
-    let f = wall_forces(w, list);
+    let f = wall_forces(w, loads);
     let ly = w.cell.l[1];
     let Some(m) = w.walls.as_mut() else {
         return Ok(f);

@@ -13,13 +13,11 @@ pub const GRAIN: u8 = 0;
 pub const BOTTOM_WALL: u8 = 1;
 pub const TOP_WALL: u8 = 2;
 
-/// The rigid motion of the walls and the gravity acting on the grains.
+/// The rigid motion of the walls.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct WallMotion {
     /// Velocity of the top wall over the current half step, m/s (the bottom wall is at rest).
     pub top_velocity: V3,
-    /// Body acceleration of the grains, m/s².
-    pub gravity: V3,
     /// Centre planes of the bottom and the top wall, m.
     pub bottom_y: f64,
     pub top_y: f64,
