@@ -11,9 +11,7 @@
 //! profile conventions an artefact would hide in, and asserts that they agree with `Sample`.
 //! Measured (`cargo test --release --test dem_kinetic_stress -- --ignored --nocapture`):
 //! −0.0542 ± 0.0098 Pa under all four conventions (−1.4e-4 of τ): the negative sign is the
-//! dense flow's, not the bookkeeping's. A dense *smooth* gas (φ = 0.55, α = 0.1) measured the
-//! same way has τ_kin > 0 (share 0.014 ± 0.006), so the sign goes with friction and enduring
-//! contacts (non-affine motion along the extension axis), not with dissipation alone.
+//! dense flow's, not the bookkeeping's.
 mod dem_support;
 use dem_support::*;
 use rheocal::sim::rng::Rng;
