@@ -131,7 +131,7 @@ fn shear_gas(p: &SimParams, warm: f64, strain: f64) -> GasMeans {
         _ => unreachable!(),
     };
     // Start at the predicted steady temperature (the transient is then the anisotropy's,
-    // a few collision times): √t = γ̇ d · 5√π/(96 φ a*) · χ-free η0/(n m).
+    // a few collision times): √t = γ̇ d · 5√π/(96 φ a*), from a* = γ̇ η0/(nT).
     let kt = Enskog::new(alpha, phi);
     let d = p.particles.diameter;
     let t0 = (p.control.shear_rate * d * 5.0 * PI.sqrt() / (96.0 * phi * kt.reduced_shear_rate()))
