@@ -149,3 +149,62 @@ fn a_refused_scene_exits_2_before_running() {
         "nothing may be written for a refused scene"
     );
 }
+
+/// The run of issue 18 in small: I = 5 requested at P = 1000 Pa, far beyond what the
+/// barostat can hold (a dilute gas). It exits 0, so only its record can say it failed.
+#[test]
+fn a_failed_run_says_so_in_its_quality_with_the_numbers_behind_it() {
+    let dir = tmp("cli_run_failed");
+    let scene = dir.join("scene.toml");
+    let text = scene_text()
+        .replace("inertial_number = 0.05", "inertial_number = 5.0")
+        .replace("strain = 6.0", "strain = 3.0");
+    std::fs::write(&scene, text).unwrap();
+    let out = dir.join("out");
+    let o = run(&scene, &out, &["--quiet"]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{stderr}");
+    let s = summary(&out);
+    let label = s["quality"].as_str().unwrap();
+    eprintln!(
+        "quality {label}, I = {}, P = {}",
+        num(&s, "I"),
+        num(&s, "P")
+    );
+    let reasons = s["quality_reasons"].as_array().unwrap();
+    let codes: Vec<&str> = reasons
+        .iter()
+        .map(|r| r["code"].as_str().unwrap())
+        .collect();
+    assert_eq!(label, codes.join(";"));
+    // The measured I is far from 5: the record is not at the requested point.
+    assert!(num(&s, "I") < 2.5, "I = {}", num(&s, "I"));
+    let i = reasons
+        .iter()
+        .find(|r| r["code"] == "inertial_number_off_target")
+        .unwrap_or_else(|| panic!("{label}"));
+    let miss = (num(&s, "I") - 5.0).abs() / 5.0;
+    assert!((num(&i["figures"], "relative_miss") / miss - 1.0).abs() < 1e-12);
+    assert_eq!(num(&i["figures"], "tolerance"), 0.1);
+    if let Some(pr) = reasons.iter().find(|r| r["code"] == "pressure_off_target") {
+        let miss = (num(&s, "P") - P_IMPOSED).abs() / P_IMPOSED;
+        assert!((num(&pr["figures"], "relative_miss") / miss - 1.0).abs() < 1e-12);
+    }
+    assert!(stderr.contains(&format!("quality {label}")), "{stderr}");
+    // The sign convention of N1 and N2 is stated beside the numbers.
+    let n = s["normal_stress_definitions"].as_str().unwrap();
+    assert!(
+        n.contains("N1 = sigma_xx - sigma_yy") && n.contains("compression positive"),
+        "{n}"
+    );
+    // Every autocorrelation warning names its observable and quotes the window-check numbers.
+    for u in s["window_checks"]["unresolved"].as_array().unwrap() {
+        let w = format!(
+            "the autocorrelation time of {} is not resolved: Sokal's window 6 τ_int = {:.3} strain",
+            u["observable"].as_str().unwrap(),
+            num(u, "needed_window_strain")
+        );
+        assert!(s["warnings"].to_string().contains(&w), "{w}");
+        assert!(num(u, "needed_window_strain") > num(u, "max_window_strain"));
+    }
+}

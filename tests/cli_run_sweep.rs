@@ -2,7 +2,8 @@
 //! I = 0.05): shards partition the points, rows are keyed by scene hash so a re-run adds
 //! nothing, and the rows are consistent physics: each holds the imposed P and I, and the
 //! two replicates agree on μ and φ within their combined error bars (the error bars must
-//! cover the run-to-run spread, or a fit weighted by them would be overconfident).
+//! cover the run-to-run spread, or a fit weighted by them would be overconfident); each row
+//! carries its run's quality verdict.
 
 mod common;
 use common::{bin, tmp};
@@ -88,11 +89,26 @@ fn shards_fill_the_table_once_and_replicates_agree() {
     assert_ne!(r[0]["scene_hash"], r[1]["scene_hash"]);
     for row in &r {
         assert!(get(row, "mu_err") > 0.0 && get(row, "phi_err") > 0.0);
-        assert!(out
+        let summary = out
             .join("runs")
             .join(&row["scene_hash"])
-            .join("summary.json")
-            .is_file());
+            .join("summary.json");
+        assert!(summary.is_file());
+        // Each row carries its run's quality verdict (issue 18), as summary.json has it.
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+        assert_eq!(row["quality"], s["quality"].as_str().unwrap(), "{row:?}");
+        assert!(
+            row["quality"] == "ok"
+                || row["quality"].split(';').all(|c| [
+                    "pressure_off_target",
+                    "inertial_number_off_target",
+                    "not_steady",
+                    "window_short"
+                ]
+                .contains(&c)),
+            "{row:?}"
+        );
         assert!((get(row, "P") / 1000.0 - 1.0).abs() < 0.05, "{row:?}");
         assert!(
             (get(row, "I") - 0.05).abs() < 3.0 * get(row, "I_err") + 0.0025,

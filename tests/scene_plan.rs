@@ -103,9 +103,20 @@ fn a_fluid_scene_reports_its_stokes_and_viscous_numbers() {
     let physics = p["physics"][0].as_str().unwrap();
     // St = ρs γ̇ d²/η_f = 2500 · 1 · 1e-6 / 1 = 2.5e-3; Iv = η_f γ̇/P = 1e-3
     assert!(
-        physics.contains("St = ρs γ̇ d²/η_f = 2.500e-3 (viscous regime)"),
+        physics.contains("St = ρs γ̇ d²/η_f = I²/Iv = 2.500e-3 (viscous regime, St < 2)"),
         "{physics}"
     );
+    // I = γ̇ d/√(P/ρs) = 1.581e-3 and Iv = 1e-3: St = I²/Iv = 2.5e-3 < 2, so the flow is
+    // viscous (Trulsson et al. 2012), not "dense inertial" as I alone would say;
+    // Im = √(I² + 2 Iv) = √(2.5e-6 + 2e-3) = 4.475e-2.
+    let regime = p["physics"].to_string();
+    assert!(
+        regime.contains("flow regime: dense viscous") && !regime.contains("dense inertial"),
+        "{regime}"
+    );
+    let im = (2.5e-6f64 + 2.0e-3).sqrt();
+    assert!((p["mixed_number"].as_f64().unwrap() / im - 1.0).abs() < 1e-12);
+    assert!((p["viscous_number"].as_f64().unwrap() - 1.0e-3).abs() < 1e-15);
     assert!(physics.contains("Iv = η_f γ̇/P = 1.000e-3"), "{physics}");
     let dry = plan_json("examples/scenes/shear_linear.toml");
     assert!(dry["physics"][0]
@@ -213,6 +224,149 @@ fn a_force_driven_wall_plan_estimates_its_shear_rate_from_the_wall_stress() {
     assert_eq!(code, Some(0), "{err}");
     assert!(
         text.contains("I (estimate)") && text.contains("shear rate ≈"),
+        "{text}"
+    );
+}
+
+/// Example scenes of every kind the plan's collision time must match the engine's on: linear,
+/// Hertz, imposed volume, lubricated (Δt below the contact one), walled, walled mixture.
+const ENGINE_SCENES: [&str; 6] = [
+    "shear_linear.toml",
+    "shear_hertz.toml",
+    "shear_volume.toml",
+    "shear_suspension.toml",
+    "wall_shear.toml",
+    "wall_shear_lubricated.toml",
+];
+
+#[test]
+fn the_collision_time_and_step_are_the_engines_bit_for_bit() {
+    for name in ENGINE_SCENES {
+        let params = common::example_params(name);
+        let sim = rheocal::sim::Simulation::new(&params).unwrap();
+        let ts = rheocal::scene::plan_timestep::timestep(&params).unwrap();
+        assert_eq!(
+            ts.collision_time.to_bits(),
+            sim.collision_time().to_bits(),
+            "{name}"
+        );
+        assert_eq!(ts.timestep.to_bits(), sim.timestep().to_bits(), "{name}");
+        // What `rheocal plan` prints is that value (JSON parsing may move the last bit).
+        let p = plan_json(&format!("examples/scenes/{name}"));
+        let rel = |k: &str, v: f64| (p[k].as_f64().unwrap() / v - 1.0).abs();
+        assert!(
+            rel("collision_time", sim.collision_time()) < 1e-15,
+            "{name}"
+        );
+        assert!(rel("timestep", sim.timestep()) < 1e-15, "{name}");
+    }
+}
+
+#[test]
+fn plan_does_not_insert_the_particles() {
+    // Ten million grains: the engine's insertion would take minutes and gigabytes; the plan
+    // draws their radii only (for the smallest grain) and answers in well under a second.
+    let file = common::tmp("scene_plan_huge").join("huge.toml");
+    let text = common::example_scene("shear_linear.toml");
+    let count = text
+        .lines()
+        .find(|l| l.starts_with("count"))
+        .unwrap()
+        .to_string();
+    std::fs::write(&file, text.replace(&count, "count = 10000000")).unwrap();
+    let t = std::time::Instant::now();
+    let p = plan_json(file.to_str().unwrap());
+    assert!(t.elapsed().as_secs_f64() < 20.0, "{:?}", t.elapsed());
+    assert_eq!(p["particles"].as_u64(), Some(10_000_000));
+    assert!(p["collision_time"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn a_step_set_by_lubrication_says_so_and_by_how_much() {
+    let params = common::example_params("shear_suspension.toml");
+    let sim = rheocal::sim::Simulation::new(&params).unwrap();
+    let contact = params.run.timestep_fraction * sim.collision_time();
+    assert!(
+        sim.timestep() < contact,
+        "the example must be lubrication-limited"
+    );
+    let p = plan_json("examples/scenes/shear_suspension.toml");
+    let l = &p["timestep_limit"];
+    assert!(l["by"].as_str().unwrap().contains("lubrication"), "{l}");
+    let factor = contact / sim.timestep();
+    assert!(
+        (l["factor"].as_f64().unwrap() / factor - 1.0).abs() < 1e-12,
+        "{l}"
+    );
+    let (code, text, _) = plan(&["examples/scenes/shear_suspension.toml"]);
+    assert_eq!(code, Some(0));
+    assert!(
+        text.contains(&format!("Δt set by            the explicit lubrication")),
+        "{text}"
+    );
+    assert!(text.contains(&format!("{factor:.3}× shorter")), "{text}");
+    // A dry scene: Δt is the contact one, no limit reported.
+    assert!(plan_json("examples/scenes/shear_linear.toml")["timestep_limit"].is_null());
+}
+
+#[test]
+fn wall_particles_and_lengths_carry_their_units() {
+    let p = plan_json("examples/scenes/wall_shear.toml");
+    let params = common::example_params("wall_shear.toml");
+    let sim = rheocal::sim::Simulation::new(&params).unwrap();
+    let walls = p["wall_particles"].as_u64().unwrap() as usize;
+    assert_eq!(
+        p["particles"].as_u64().unwrap() as usize + walls,
+        sim.particle_count()
+    );
+    assert!(walls > 0);
+    let d = params.particles.diameter;
+    let lengths = p["lengths"].as_array().unwrap();
+    let find = |k: &str| lengths.iter().find(|l| l["key"] == k).unwrap().clone();
+    let gap = find("cell.gap");
+    assert_eq!(gap["unit"], "mean diameters");
+    assert!(
+        (gap["value"].as_f64().unwrap() * d / gap["metres"].as_f64().unwrap() - 1.0).abs() < 1e-12
+    );
+    assert_eq!(find("cell.wall_particle_diameter")["unit"], "m");
+    let (code, text, _) = plan(&["examples/scenes/wall_shear.toml"]);
+    assert_eq!(code, Some(0));
+    assert!(
+        text.contains(&format!("grains + {walls} wall particles")),
+        "{text}"
+    );
+    assert!(
+        text.contains("cell.gap") && text.contains("mean diameters ="),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_sweep_plan_gives_its_total_cost_and_names_each_point() {
+    let file = "examples/scenes/sweep_suspension.toml";
+    let v = plan_json(file);
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 5);
+    let sum: f64 = points
+        .iter()
+        .map(|pt| pt["plan"]["estimated_wall_s"].as_f64().unwrap())
+        .sum();
+    assert!((v["total_estimated_wall_s"].as_f64().unwrap() / sum - 1.0).abs() < 1e-12);
+    let (code, text, err) = plan(&[file]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        text.starts_with(&format!(
+            "sweep {file} (5 points over control.viscous_number)"
+        )),
+        "{text}"
+    );
+    assert!(
+        text.contains("point 4 (control.viscous_number = 0.4)"),
+        "{text}"
+    );
+    // 300 grains draw the few-particles warning at every point, each naming its point.
+    assert!(
+        text.contains("  - point 0 (control.viscous_number = 0.02): 300 particles"),
         "{text}"
     );
 }

@@ -11,6 +11,7 @@ pub mod merge;
 pub mod plan;
 pub mod progress;
 pub mod run;
+pub mod run_files;
 pub mod run_snapshots;
 pub mod run_walls;
 pub mod sweep;

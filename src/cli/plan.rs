@@ -1,11 +1,16 @@
 //! `rheocal plan SCENE.toml [--json]`: the scene's dimensionless numbers (I, κ, Δt/t_c),
-//! strain per block, expected steps and run time, and which physics matter, before running.
+//! strain per block, expected steps and run time, every length with its unit, and which
+//! physics matter, before running. On a sweep file (`base` and `[sweep]`): one short plan per
+//! point, each warning naming its point, and the sweep's total cost. The collision time comes
+//! from the scene's parameters (`scene::plan_timestep`): no particle is inserted.
 
-use super::run::sim_error;
 use super::CliError;
-use rheocal::scene::{self, plan::plan};
-use rheocal::sim::Simulation;
-use std::path::PathBuf;
+use rheocal::scene::plan::{plan, Plan};
+use rheocal::scene::plan_timestep::timestep;
+use rheocal::scene::sweep::{load_sweep, Sweep};
+use rheocal::scene::{self, Scene};
+use serde_json::json;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `rheocal plan`.
 #[derive(clap::Args, Debug)]
@@ -21,26 +26,123 @@ fn opt(v: Option<f64>, fmt: impl Fn(f64) -> String, none: &str) -> String {
     v.map(fmt).unwrap_or_else(|| none.to_string())
 }
 
+/// The plan of a loaded scene.
+fn plan_of(scene: &Scene) -> Result<Plan, CliError> {
+    let ts = timestep(scene.params()).map_err(|m| CliError::bad(format!("{}: {m}", scene.file)))?;
+    Ok(plan(&scene.config, &scene.resolved, &ts))
+}
+
+/// Whether the file at `path` is a sweep file (a top-level `sweep` table and no scene sections).
+fn is_sweep(path: &Path) -> bool {
+    std::fs::read_to_string(path)
+        .ok()
+        .and_then(|t| t.parse::<toml::Table>().ok())
+        .is_some_and(|t| t.contains_key("sweep") && !t.contains_key("particles"))
+}
+
 pub fn main(args: &Args) -> Result<(), CliError> {
+    if is_sweep(&args.scene) {
+        let sweep = load_sweep(&args.scene).map_err(|e| CliError::bad(e.to_string()))?;
+        return sweep_plan(&sweep, args.json);
+    }
     let scene = scene::load(&args.scene).map_err(|e| CliError::bad(e.to_string()))?;
-    // The engine owns the collision time (the stiffest, lightest pair) and the time step.
-    let sim = Simulation::new(scene.params()).map_err(sim_error)?;
-    let p = plan(
-        &scene.config,
-        &scene.resolved,
-        sim.collision_time(),
-        sim.timestep(),
-    );
+    let p = plan_of(&scene)?;
     if args.json {
         let v = serde_json::to_value(&p).map_err(|e| CliError::failed(format!("JSON: {e}")))?;
         println!("{v:#}");
         return Ok(());
     }
+    print_plan(&scene, &p);
+    Ok(())
+}
+
+/// `rheocal plan` on a sweep: each point's figures and warnings, and the total cost.
+fn sweep_plan(sweep: &Sweep, as_json: bool) -> Result<(), CliError> {
+    let mut points = Vec::new();
+    let (mut steps, mut wall_s) = (0.0, 0.0);
+    for pt in &sweep.points {
+        let p = plan_of(&pt.scene)?;
+        steps += p.shear_steps;
+        wall_s += p.estimated_wall_s;
+        let what: Vec<String> = pt
+            .values
+            .iter()
+            .map(|(k, v)| format!("{k} = {v}"))
+            .collect();
+        points.push((pt.index, what.join(", "), p));
+    }
+    if as_json {
+        let v = json!({
+            "sweep": sweep.file,
+            "keys": sweep.keys,
+            "points": points.iter().map(|(i, what, p)| json!({"index": i, "values": what, "plan": p})).collect::<Vec<_>>(),
+            "total_shear_steps": steps,
+            "total_estimated_wall_s": wall_s,
+        });
+        println!("{v:#}");
+        return Ok(());
+    }
+    println!(
+        "sweep {} ({} points over {}): total {:.3e} shear steps, estimated wall time {:.3e} s at a nominal {:.1e} particle-steps/s (plus preparation)",
+        sweep.file,
+        points.len(),
+        sweep.keys.join(", "),
+        steps,
+        wall_s,
+        rheocal::scene::plan::NOMINAL_PARTICLE_STEPS_PER_S
+    );
+    for (i, what, p) in &points {
+        println!(
+            "  point {i} ({what}): I = {}, {:.3e} shear steps, ~{:.3e} s",
+            opt(
+                p.inertial_number,
+                |x| format!("{x:.4e}"),
+                "set by the measured P"
+            ),
+            p.shear_steps,
+            p.estimated_wall_s
+        );
+    }
+    let warnings: Vec<String> = points
+        .iter()
+        .flat_map(|(i, what, p)| {
+            p.warnings
+                .iter()
+                .map(move |w| format!("point {i} ({what}): {w}"))
+        })
+        .collect();
+    if !warnings.is_empty() {
+        println!("warnings:");
+        for w in &warnings {
+            println!("  - {w}");
+        }
+    }
+    Ok(())
+}
+
+/// The text plan of one scene.
+fn print_plan(scene: &Scene, p: &Plan) {
     println!("scene {} (hash {})", scene.file, scene.hash);
     println!(
-        "  particles            {} ({} contacts)",
-        p.particles, p.model
+        "  particles            {} grains{} ({} contacts)",
+        p.particles,
+        if p.wall_particles > 0 {
+            format!(" + {} wall particles (both walls)", p.wall_particles)
+        } else {
+            String::new()
+        },
+        p.model
     );
+    for l in &p.lengths {
+        if l.unit == "m" {
+            println!("  {:<40} {:.4e} m", l.key, l.value);
+        } else {
+            println!(
+                "  {:<40} {} {} = {:.4e} m",
+                l.key, l.value, l.unit, l.metres
+            );
+        }
+    }
     println!(
         "  control              {}, {}",
         match (p.pressure, p.solid_fraction) {
@@ -96,6 +198,15 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         "  collision time t_c   {:.4e} s (Δt = {:.4e} s)",
         p.collision_time, p.timestep
     );
+    if let Some(l) = &p.timestep_limit {
+        println!(
+            "  Δt set by            {}: {:.3}× shorter than Δt/t_c × t_c = {:.4e} s",
+            l.by, l.factor, l.contact_timestep
+        );
+    }
+    if let (Some(iv), Some(im)) = (p.viscous_number, p.mixed_number) {
+        println!("  Iv = η_f γ̇/P         {iv:.4e}, Im = √(I² + 2 Iv) = {im:.4e}");
+    }
     println!(
         "  strain               {} (averaging from {}), ~{} strain per block (guess), ~{:.0} blocks",
         p.strain, p.steady_strain, p.block_strain, p.expected_blocks
@@ -144,5 +255,4 @@ pub fn main(args: &Args) -> Result<(), CliError> {
             println!("  - {w}");
         }
     }
-    Ok(())
 }

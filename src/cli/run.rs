@@ -12,12 +12,14 @@
 //! bars on a terminal, plain lines otherwise.
 
 use super::progress::{Progress, StrainBar};
+use super::run_files::{provenance, put, write_atomic};
 use super::run_snapshots;
-use super::run_walls::WallRecord;
+use super::run_walls::{WallRecord, WallSink};
 use super::CliError;
 use rheocal::measure::observables::{derive, primitives};
+use rheocal::measure::quality::Targets;
 use rheocal::measure::suspension::suspension_numbers;
-use rheocal::measure::{analyse, pressure_warning, timeseries, Estimate, Grains, Rheology};
+use rheocal::measure::{analyse, pressure_warning, timeseries, verdict, Grains, Rheology, Verdict};
 use rheocal::plot::timeseries_plot;
 use rheocal::scene::{self, Scene};
 use rheocal::sim::checkpoint::{previous_path, Checkpoint, Refusal, RunClock};
@@ -28,7 +30,6 @@ use rheocal::sim::{Sample, Target};
 use rheocal::sim::{SimError, Simulation};
 use rheocal::snapshot::SnapshotSeries;
 use serde_json::{json, Map, Value};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -65,26 +66,18 @@ pub fn sim_error(e: SimError) -> CliError {
     }
 }
 
-/// Write `text` to `path` atomically: a temporary file in the same folder, then rename.
-pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let tmp = path.with_extension("tmp");
-    let mut f = std::fs::File::create(&tmp)
-        .map_err(|e| CliError::failed(format!("cannot write {}: {e}", tmp.display())))?;
-    f.write_all(text.as_bytes())?;
-    f.sync_all()?;
-    std::fs::rename(&tmp, path)
-        .map_err(|e| CliError::failed(format!("cannot write {}: {e}", path.display())))
-}
+/// The sign convention of N1 and N2 in summary.json and rheology.csv.
+pub const NORMAL_STRESS_DEFINITIONS: &str = "N1 = sigma_xx - sigma_yy, N2 = sigma_yy - sigma_zz, with sigma compression positive (x flow, y gradient, z vorticity): the opposite sign of the usual rheology convention (tension positive), in which N1 = -(this N1) and N2 = -(this N2); N1 > 0 here means the flow direction is more compressed than the gradient direction";
 
-pub fn put(map: &mut Map<String, Value>, name: &str, e: Estimate) {
-    map.insert(name.into(), json!(e.value));
-    map.insert(format!("{name}_err"), json!(e.err));
-}
+/// The unit of every dimensional key of summary.json (the rest are dimensionless or counts).
+const UNITS: &str = "SI: P, p, tau, tau_*, N1, N2, eta_s, eta_n, wall_*_stress, bottom_normal_stress in Pa; T in m^2/s^2; shear_rate in 1/s; timestep, collision_time, *_wall_s in s; gap, size_xz, profile_bin_width in m; wall_area in m^2; wall_velocity in m/s; granular_flux in kg/(m s); grain_mass in kg; strains (steady_strain, window_strain, tau_int_strain, decorrelation_strain, block_strain) dimensionless";
 
 /// The summary.json object: rheology, run figures, provenance.
-fn summary(scene: &Scene, r: &Rheology, run: &RunFigures) -> Value {
+fn summary(scene: &Scene, r: &Rheology, run: &RunFigures, q: &Verdict) -> Value {
     let p = scene.params();
     let mut m = Map::new();
+    m.insert("quality".into(), json!(q.label()));
+    m.insert("quality_reasons".into(), json!(q.reasons));
     put(&mut m, "I", r.inertial_number);
     put(&mut m, "mu", r.friction(scene.resolved.friction));
     put(&mut m, "mu_yy", r.mu);
@@ -120,6 +113,8 @@ fn summary(scene: &Scene, r: &Rheology, run: &RunFigures) -> Value {
     let rest = json!({
         "mu_definition": scene.resolved.friction.formula(),
         "mu_definitions": "mu_yy = -sigma_xy/sigma_yy (shear plane, the default mu); mu_p = -sigma_xy/p; mu_dev = |sigma'|/p; p = tr(sigma)/3",
+        "normal_stress_definitions": NORMAL_STRESS_DEFINITIONS,
+        "units": UNITS,
         "shear_rate": r.shear_rate,
         "steady_strain": r.steady_strain,
         "steady_auto": r.steady_auto,
@@ -129,6 +124,7 @@ fn summary(scene: &Scene, r: &Rheology, run: &RunFigures) -> Value {
         "block_strain": r.block_strain,
         "n_blocks": r.n_blocks,
         "drift_t": {"mu": r.drift_t[0], "P": r.drift_t[1], "phi": r.drift_t[2]},
+        "window_checks": r.checks,
         "samples": r.samples,
         "steps": run.steps,
         "prep_steps": run.prep_steps,
@@ -150,6 +146,37 @@ fn summary(scene: &Scene, r: &Rheology, run: &RunFigures) -> Value {
         m.extend(o);
     }
     Value::Object(m)
+}
+
+/// What the scene aimed at, to judge the record by (`measure::quality`): the imposed
+/// pressure (not for a walled cell: its layer stress under gravity is not the imposed one),
+/// the requested I (periodic cells) and Iv (with the measured Iv).
+fn targets(scene: &Scene, r: &Rheology, walled: bool) -> Targets {
+    let p = scene.params();
+    if walled {
+        return Targets::default();
+    }
+    let viscous_number = match (scene.resolved.viscous_number, &scene.resolved.fluid) {
+        (Some(iv), Some(f)) => {
+            let grains = Grains {
+                diameter: p.particles.diameter,
+                density: p.particles.density,
+            };
+            Some((
+                iv,
+                suspension_numbers(r, grains, f.viscosity).viscous_number,
+            ))
+        }
+        _ => None,
+    };
+    Targets {
+        pressure: match p.control.target {
+            Target::Pressure(x) => Some(x),
+            Target::SolidFraction(_) => None,
+        },
+        inertial_number: scene.resolved.inertial_number,
+        viscous_number,
+    }
 }
 
 /// What the run cost.
@@ -194,17 +221,6 @@ fn plots(
         r.steady_strain,
     )
     .map_err(fail)
-}
-
-/// The provenance line of a run's CSV files: version, scene hash, seed and scene file.
-pub fn provenance(scene: &Scene) -> String {
-    format!(
-        "rheocal {} scene_hash {} seed {} scene {}",
-        env!("CARGO_PKG_VERSION"),
-        scene.hash,
-        scene.params().run.seed,
-        scene.file
-    )
 }
 
 /// A checkpoint of `rheocal run`: the engine state, and a wall-shear run's profile record.
@@ -256,6 +272,15 @@ impl Recorder {
             observer: walls,
         }
         .save(&self.checkpoint)
+    }
+}
+
+impl WallSink for Recorder {
+    fn wall_sample(&mut self, s: &Sample, w: &World, list: &PairList) {
+        Recorder::wall_sample(self, s, w, list)
+    }
+    fn save_walls(&self, sim: &Simulation, walls: &WallRecord) -> Result<(), SimError> {
+        self.save(sim, Some(walls.clone()))
     }
 }
 
@@ -493,11 +518,13 @@ pub fn run_scene(
     })?;
     // A walled cell's layer stress is not the imposed one under gravity: the wall figures
     // (`run_walls`) report the load on each wall instead.
-    if let (Target::Pressure(target), None) = (p.control.target, &walls) {
+    let targets = targets(scene, &rheology, walls.is_some());
+    if let Some(target) = targets.pressure {
         rheology
             .warnings
             .extend(pressure_warning(&rheology, target));
     }
+    let quality = verdict(&rheology, targets);
     let figures = RunFigures {
         steps,
         prep_steps: clock.prep_steps,
@@ -508,7 +535,7 @@ pub fn run_scene(
         collision_time: sim.collision_time(),
     };
     plots(out, scene, &samples, grains, &rheology)?;
-    let mut s = summary(scene, &rheology, &figures);
+    let mut s = summary(scene, &rheology, &figures, &quality);
     if let (Some((record, lay)), Value::Object(m)) = (&walls, &mut s) {
         let steady = rheology.steady_strain;
         super::run_walls::write_outputs(out, scene, &samples, &record.profiles, lay, &rheology, m)?;
@@ -517,6 +544,14 @@ pub fn run_scene(
     write_atomic(&out.join("summary.json"), &format!("{s:#}\n"))?;
     for w in &rheology.warnings {
         progress.warn(&format!("warning: {}: {w}", scene.file));
+    }
+    if !quality.is_ok() {
+        progress.warn(&format!(
+            "warning: {}: quality {} (the numbers behind it: quality_reasons in {})",
+            scene.file,
+            quality.label(),
+            out.join("summary.json").display()
+        ));
     }
     Ok(s)
 }

@@ -5,6 +5,7 @@
 //! checkpoint left it, and the snapshot due at each sample written from the world and the
 //! pair list. A scene without `output.snapshot_strain` writes nothing.
 
+use super::run_files::provenance;
 use super::CliError;
 use rheocal::scene::Scene;
 use rheocal::sim::Simulation;
@@ -25,7 +26,7 @@ pub fn open(
     let dir = out.join(SNAPSHOT_DIR);
     // Due half a sample early: a sample a rounding short of k·Δ takes snapshot k.
     let tolerance = 0.5 * scene.params().run.sample_strain;
-    let provenance = super::run::provenance(scene);
+    let provenance = provenance(scene);
     let mut series = match resumed_at {
         Some(s) => SnapshotSeries::resume(&dir, every, tolerance, provenance, s),
         None => SnapshotSeries::start(&dir, every, tolerance, provenance),

@@ -10,7 +10,7 @@
 //! these come from (`WallRecord`) goes into every checkpoint of the run, so that a resumed
 //! run averages the same snapshots as an uninterrupted one.
 
-use super::run::{put, write_atomic, Recorder};
+use super::run_files::{provenance, put, write_atomic};
 use super::CliError;
 use rheocal::measure::cg_kernel::Kernel;
 use rheocal::measure::mixture::{add_histogram, histogram_mean, small_neighbour_histogram};
@@ -40,10 +40,20 @@ pub struct WallRecord {
     pub neighbours: Vec<(f64, Vec<u64>)>,
 }
 
+/// What a wall-shear run's observer hands on to the run's recorder (`run::Recorder`):
+/// each sample with the world it was taken from, and each checkpoint with the wall record.
+/// A trait, so that this file needs nothing of `run` (which imports this one).
+pub trait WallSink {
+    /// Record the sample `s` (and the particle snapshot due with it, if any).
+    fn wall_sample(&mut self, s: &Sample, w: &World, list: &PairList);
+    /// Write the checkpoint of `sim` with the wall record `walls`.
+    fn save_walls(&self, sim: &Simulation, walls: &WallRecord) -> Result<(), SimError>;
+}
+
 /// The observer of a wall-shear run: the run's recorder (samples, progress, checkpoints) and
 /// the wall record.
 pub struct WallObserver<'a> {
-    rec: &'a mut Recorder,
+    rec: &'a mut dyn WallSink,
     pub record: WallRecord,
     lay: WallLayout,
     /// (large, small) species of a two-species mixture.
@@ -63,7 +73,7 @@ impl WallShearObserver for WallObserver<'_> {
         }
     }
     fn checkpoint(&mut self, sim: &Simulation) -> Result<(), SimError> {
-        self.rec.save(sim, Some(self.record.clone()))
+        self.rec.save_walls(sim, &self.record)
     }
 }
 
@@ -74,7 +84,7 @@ pub fn observer<'a>(
     lay: &WallLayout,
     w: &World,
     resumed: Option<WallRecord>,
-    rec: &'a mut Recorder,
+    rec: &'a mut dyn WallSink,
 ) -> (WallObserver<'a>, u64) {
     let (fresh, snapshots) = recorder(scene, lay, w);
     let record = resumed.unwrap_or(WallRecord {
@@ -165,7 +175,7 @@ pub fn write_outputs(
 ) -> Result<(), CliError> {
     let p = scene.params();
     let (d, rho) = (p.particles.diameter, p.particles.density);
-    let provenance = super::run::provenance(scene);
+    let provenance = provenance(scene);
     let steady = r.steady_strain;
     let Some(avg) = rec.average(steady, f64::INFINITY) else {
         return Err(CliError::failed(format!(
@@ -256,7 +266,7 @@ pub fn write_neighbours(
     let total: u64 = hist.iter().sum();
     let mut text = format!(
         "# {} strain [{steady}, end)\nk,count,fraction\n",
-        super::run::provenance(scene)
+        provenance(scene)
     );
     for (k, c) in hist.iter().enumerate() {
         text.push_str(&format!("{k},{c},{}\n", *c as f64 / total.max(1) as f64));

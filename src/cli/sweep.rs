@@ -34,10 +34,13 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// Columns of rheology.csv before the swept keys, each a key of summary.json.
-pub const COLUMNS: [&str; 34] = [
+/// Columns of rheology.csv before the swept keys, each a key of summary.json. `quality` is
+/// `ok` or the reasons not to trust the row (`measure::quality`); `rheocal fit` takes only
+/// `ok` rows.
+pub const COLUMNS: [&str; 35] = [
     "scene_hash",
     "seed",
+    "quality",
     "I",
     "I_err",
     "mu",

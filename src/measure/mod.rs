@@ -19,6 +19,9 @@
 //!   spread of its per-block values over √(number of blocks).
 //!   Example: samples every 0.01 strain and τ_int = 10 samples give a decorrelation strain
 //!   of 0.2, blocks of 1.0 strain, and a 20-strain steady window gives 20 blocks.
+//! * **Quality verdict** (`quality`): `ok`, or the reasons not to trust a record (target
+//!   pressure or I missed beyond a named tolerance, not steady, window too short for the
+//!   correlation time), each with the numbers behind it.
 //! * **Time series** (`timeseries`): the per-sample values as CSV.
 //! * **Wall-shear cells** (`wall_profiles`): coarse-grained profiles (`profile`, `cg_kernel`)
 //!   per sample, averaged over the steady window; granular flux and wall stresses.
@@ -30,6 +33,7 @@ pub mod cg_kernel;
 pub mod mixture;
 pub mod observables;
 pub mod profile;
+pub mod quality;
 pub mod rheology;
 pub mod steady;
 pub mod suspension;
@@ -38,4 +42,5 @@ pub mod wall_fluctuations;
 pub mod wall_profiles;
 
 pub use observables::{FrictionDefinition, Grains};
+pub use quality::{verdict, Targets, Verdict};
 pub use rheology::{analyse, pressure_warning, Estimate, Rheology};

@@ -1,8 +1,10 @@
 //! The steady rheology of a run: the `Sample` series → steady window → blocks → each
 //! quantity with its standard error (see the module doc of `measure` for the method).
 
-use super::autocorr::integrated_autocorr_time;
-use super::blocks::{block_means, choose_blocking, mean_rows, standard_error, Blocking};
+use super::autocorr::{integrated_autocorr_time, AutocorrTime, SOKAL_WINDOW_FACTOR};
+use super::blocks::{
+    block_means, choose_blocking, mean_rows, standard_error, Blocking, MIN_BLOCKS,
+};
 use super::observables::{derive, primitives, Derived, FrictionDefinition, Grains, K};
 use super::steady::mser5;
 use crate::sim::Sample;
@@ -50,17 +52,68 @@ pub fn trend_t(y: &[f64]) -> f64 {
 /// P, not to the scene's target. 5 % is what the barostat reaches at I ≤ 0.05 (cli_run test).
 pub const IMPOSED_PRESSURE_TOLERANCE: f64 = 0.05;
 
+/// Relative miss |m − target|/target of the estimate `m` when it is beyond both
+/// `tolerance`·target and 3 standard errors (a real miss, not noise); None otherwise.
+pub fn missed(m: Estimate, target: f64, tolerance: f64) -> Option<f64> {
+    let miss = (m.value - target).abs();
+    (miss > tolerance * target.abs() && miss > 3.0 * m.err).then(|| miss / target.abs())
+}
+
 /// A warning when the measured P misses the imposed `target` (see `IMPOSED_PRESSURE_TOLERANCE`).
 pub fn pressure_warning(r: &Rheology, target: f64) -> Option<String> {
-    let miss = (r.pressure.value - target).abs();
-    (miss > IMPOSED_PRESSURE_TOLERANCE * target && miss > 3.0 * r.pressure.err).then(|| {
+    missed(r.pressure, target, IMPOSED_PRESSURE_TOLERANCE).map(|miss| {
         format!(
-            "σyy = {:.4e} ± {:.1e} Pa missed the imposed pressure {target:e} Pa by {:.0} %: the barostat did not hold it; I and μ are those of the measured P",
+            "σyy = {:.4e} ± {:.1e} Pa missed the imposed pressure {target:e} Pa by {:.0} % (tolerance {:.0} %): the barostat did not hold it; I and μ are those of the measured P",
             r.pressure.value,
             r.pressure.err,
-            100.0 * miss / target
+            100.0 * miss,
+            100.0 * IMPOSED_PRESSURE_TOLERANCE
         )
     })
+}
+
+/// Names of the observables whose τ_int sets the blocks, in the order `analyse` computes them.
+pub const AUTOCORR_OBSERVABLES: [&str; 5] = ["mu", "P", "phi", "coordination", "T"];
+
+/// An observable whose Sokal window did not close: the sum ρ(t) was cut at the longest window
+/// allowed (`autocorr::MAX_WINDOW_FRACTION` of the steady window) while W ≥ 6 τ_int(W) still
+/// failed, so its τ_int is a lower bound and so are the error bars.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct UnresolvedCorrelation {
+    /// The observable (a summary key: mu, P, phi, coordination, T).
+    pub observable: &'static str,
+    /// τ_int reached at the cut, in strain (a lower bound).
+    pub tau_int_strain: f64,
+    /// The window Sokal's rule asks for, 6 τ_int, in strain.
+    pub needed_window_strain: f64,
+    /// The longest window allowed, a quarter of the steady window, in strain.
+    pub max_window_strain: f64,
+}
+
+impl UnresolvedCorrelation {
+    fn of(observable: &'static str, t: AutocorrTime, ds: f64) -> Option<Self> {
+        t.capped.then(|| UnresolvedCorrelation {
+            observable,
+            tau_int_strain: t.tau_int * ds,
+            needed_window_strain: SOKAL_WINDOW_FACTOR * t.tau_int * ds,
+            max_window_strain: t.window as f64 * ds,
+        })
+    }
+}
+
+/// What the checks on the steady window found (the quality verdict, `quality`, reads them).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WindowChecks {
+    /// MSER-5 found a steady state before its half-way limit (true for a given steady strain).
+    pub steady_found: bool,
+    /// Strain from the steady strain to the end, the series τ_int is measured on.
+    pub steady_window_strain: f64,
+    /// Observables whose τ_int could not be resolved in the steady window.
+    pub unresolved: Vec<UnresolvedCorrelation>,
+    /// Blocks shorter than one decorrelation length, or fewer than `MIN_BLOCKS`.
+    pub blocks_too_short: bool,
+    /// Decorrelation lengths (2 τ_int) in the steady window.
+    pub window_decorrelations: f64,
 }
 
 /// A mean and its standard error.
@@ -119,6 +172,8 @@ pub struct Rheology {
     /// Trend t-values of μ, P and φ over the blocks (see `trend_t`, `DRIFT_T_LIMIT`).
     pub drift_t: [f64; 3],
     pub samples: usize,
+    /// What the window checks found (steady state, correlation, blocks).
+    pub checks: WindowChecks,
     /// Reasons to distrust the numbers (steady state not reached, blocks too short), one line each.
     pub warnings: Vec<String>,
 }
@@ -198,6 +253,7 @@ pub fn analyse(
     }
     let per_sample: Vec<Derived> = window.iter().map(|r| derive(r, g)).collect();
     let series = |f: fn(&Derived) -> f64| per_sample.iter().map(f).collect::<Vec<f64>>();
+    // In the order of `AUTOCORR_OBSERVABLES`.
     let taus = [
         integrated_autocorr_time(&series(|d| d.mu)),
         integrated_autocorr_time(&series(|d| d.pressure)),
@@ -233,13 +289,24 @@ pub fn analyse(
     if steady_strain.is_none() && !steady_found {
         warnings.push("no steady state found in the first half of the run (MSER-5 minimum at its limit): averaging the second half; run longer".to_string());
     }
-    if taus.iter().any(|t| t.capped) {
-        warnings.push("the autocorrelation time exceeds a quarter of the steady window: error bars are lower bounds; run longer".to_string());
+    let unresolved: Vec<UnresolvedCorrelation> = AUTOCORR_OBSERVABLES
+        .iter()
+        .zip(taus)
+        .filter_map(|(name, t)| UnresolvedCorrelation::of(name, t, ds))
+        .collect();
+    let steady_window_strain = window.len() as f64 * ds;
+    for u in &unresolved {
+        warnings.push(format!(
+            "the autocorrelation time of {} is not resolved: Sokal's window 6 τ_int = {:.3} strain (τ_int ≥ {:.3} strain) exceeds the longest window allowed, a quarter of the steady window ({:.3} of {:.3} strain): error bars are lower bounds; run longer",
+            u.observable, u.needed_window_strain, u.tau_int_strain, u.max_window_strain, steady_window_strain
+        ));
     }
     if blocking.too_short {
         warnings.push(format!(
-            "the steady window holds only {:.1} decorrelation strains: error bars are underestimated; run longer",
-            window.len() as f64 / (2.0 * tau)
+            "the steady window ({:.3} strain) holds only {:.1} decorrelation lengths 2 τ_int = {:.3} strain, too few for {MIN_BLOCKS} blocks of one each: error bars are underestimated; run longer",
+            window.len() as f64 * ds,
+            window.len() as f64 / (2.0 * tau),
+            2.0 * tau * ds
         ));
     }
     Ok(Rheology {
@@ -272,6 +339,13 @@ pub fn analyse(
         n_blocks: blocking.count,
         drift_t,
         samples: samples.len(),
+        checks: WindowChecks {
+            steady_found: steady_strain.is_some() || steady_found,
+            steady_window_strain,
+            unresolved,
+            blocks_too_short: blocking.too_short,
+            window_decorrelations: window.len() as f64 / (2.0 * tau),
+        },
         warnings,
     })
 }
@@ -401,6 +475,45 @@ mod tests {
         let s = synthetic(120, 0.3, 500.0, 3);
         let r = analyse(&s, G, None).unwrap();
         assert!(!r.warnings.is_empty());
+    }
+
+    #[test]
+    fn an_unresolved_correlation_names_its_observable_and_the_two_numbers_compared() {
+        // 160 samples of AR(1) a = 0.9 (τ_int ≈ 9.5 samples): Sokal's window 6 τ_int ≈ 57
+        // samples cannot fit in a quarter of the window (40 samples).
+        let s = synthetic(160, 0.3, 500.0, 3);
+        let r = analyse(&s, G, Some(0.0)).unwrap();
+        let u = r.checks.unresolved.first().expect("an unresolved τ_int");
+        assert!(u.needed_window_strain > u.max_window_strain, "{u:?}");
+        assert!((u.needed_window_strain / u.tau_int_strain - 6.0).abs() < 1e-12);
+        let quarter = 0.25 * r.checks.steady_window_strain;
+        assert!(
+            (u.max_window_strain - quarter).abs() < 1e-9,
+            "{u:?} vs {quarter}"
+        );
+        let w = r
+            .warnings
+            .iter()
+            .find(|w| w.contains("autocorrelation"))
+            .unwrap();
+        assert!(
+            w.contains(&format!("time of {} is not resolved", u.observable)),
+            "{w}"
+        );
+        assert!(
+            w.contains(&format!("6 τ_int = {:.3} strain", u.needed_window_strain)),
+            "{w}"
+        );
+        assert!(
+            w.contains(&format!(
+                "({:.3} of {:.3} strain)",
+                u.max_window_strain, r.checks.steady_window_strain
+            )),
+            "{w}"
+        );
+        // What the old message claimed — τ_int itself above a quarter of the window — is
+        // not what is compared, and here it is false.
+        assert!(u.tau_int_strain < u.max_window_strain);
     }
 
     #[test]

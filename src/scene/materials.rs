@@ -7,16 +7,9 @@
 
 use super::checks::{check, Range};
 use super::species::{pair_indices, PairConfig, SpeciesConfig};
+use super::validate::POISSON_RANGE;
 use crate::sim::{
     CohesionModel, ContactParams, ElasticModel, PairFriction, SpeciesContacts, SpeciesMaterial,
-};
-
-/// Poisson ratio range of stable isotropic solids, as for `contact.poisson_ratio`.
-const POISSON_RANGE: Range = Range {
-    lo: -1.0,
-    lo_open: true,
-    hi: 0.5,
-    hi_open: false,
 };
 
 /// Whether an entry sets any material key.

@@ -15,6 +15,7 @@ pub mod hash;
 pub mod materials;
 pub mod plan;
 pub mod plan_pairs;
+pub mod plan_timestep;
 pub mod plan_walls;
 pub mod species;
 pub mod suggest;

@@ -2,6 +2,7 @@
 //! the expected cost, and which physics matter in it. Used by `rheocal plan`.
 
 use super::config::SceneConfig;
+use super::plan_timestep::{StepLimit, Timestep};
 use super::suspension::stokes_number;
 use super::validate::Resolved;
 use crate::measure::blocks::{BLOCKS_PER_DECORRELATION, MIN_BLOCKS};
@@ -34,10 +35,32 @@ pub const KAPPA_SOFT: f64 = 1e3;
 /// (a few percent), and shear bands can span it.
 pub const FEW_PARTICLES: usize = 500;
 
+/// Weight α of the viscous term in the mixed number Im² = I² + α Iv (Trulsson, Andreotti &
+/// Claudin 2012, PRL 109, 118305: α ≈ 2): the viscous term dominates when α Iv > I², that is
+/// below the Stokes number St = I²/Iv = α. Below it a suspension is in the viscous regime
+/// (μ(Iv), Boyer et al. 2011), above it grain inertia dominates (μ(I)).
+pub const MIXED_NUMBER_VISCOUS_WEIGHT: f64 = 2.0;
+
+/// A length of the scene: the key, its value as written with its unit, and in metres.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Length {
+    pub key: &'static str,
+    /// The value as the scene gives it (or its default), in `unit`.
+    pub value: f64,
+    /// "m" or "mean diameters".
+    pub unit: &'static str,
+    pub metres: f64,
+}
+
 /// The plan of one scene.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Plan {
+    /// Grains (free particles).
     pub particles: usize,
+    /// Glued wall particles of a wall-shear cell (both walls, backing layers included).
+    pub wall_particles: usize,
+    /// Every length of the scene with its unit.
+    pub lengths: Vec<Length>,
     pub model: &'static str,
     /// Imposed σyy, Pa (None at imposed volume).
     pub pressure: Option<f64>,
@@ -54,9 +77,14 @@ pub struct Plan {
     /// Bond number F_c/(P d²) of a cohesive scene (`scene::bond`); None when dry or at imposed φ.
     pub bond_number: Option<f64>,
     pub timestep_fraction: f64,
-    /// Binary collision time from the engine, s.
+    /// Binary collision time (the engine's, `plan_timestep`), s.
     pub collision_time: f64,
     pub timestep: f64,
+    /// What sets Δt when it is not `timestep_fraction` × t_c (lubrication, drag), or None.
+    pub timestep_limit: Option<StepLimit>,
+    /// Iv = η_f γ̇/P and Im = √(I² + 2 Iv) of a suspension at imposed pressure.
+    pub viscous_number: Option<f64>,
+    pub mixed_number: Option<f64>,
     pub strain: f64,
     pub steady_strain: f64,
     pub block_strain: f64,
@@ -107,6 +135,79 @@ fn regime_of_kappa(k: f64) -> &'static str {
     }
 }
 
+/// The flow regime of a suspension at inertial number `i` and viscous number `iv`: viscous
+/// or inertial by St = I²/Iv against `MIXED_NUMBER_VISCOUS_WEIGHT`, and how dense by the
+/// mixed number Im = √(I² + 2 Iv) on the bounds of I.
+fn regime_of_suspension(i: f64, iv: f64) -> String {
+    let im = (i * i + MIXED_NUMBER_VISCOUS_WEIGHT * iv).sqrt();
+    let st = i * i / iv;
+    let density = if im < I_QUASI_STATIC {
+        "quasi-static"
+    } else if im < I_DENSE_INERTIAL {
+        "dense"
+    } else if im < I_COLLISIONAL {
+        "dense-to-dilute"
+    } else {
+        "dilute"
+    };
+    if st < MIXED_NUMBER_VISCOUS_WEIGHT {
+        format!("{density} viscous (St = I²/Iv = {st:.3e} < 2, Im = √(I² + 2 Iv) = {im:.3e}; Trulsson et al. 2012): the μ(Iv) regime of Boyer et al. 2011, the fluid's viscosity sets the stresses")
+    } else {
+        format!("{density} inertial suspension (St = I²/Iv = {st:.3e} ≥ 2, Im = √(I² + 2 Iv) = {im:.3e}; Trulsson et al. 2012): grain inertia sets the stresses, μ(I) with I ≈ Im")
+    }
+}
+
+/// Glued wall particles of a wall-shear cell (`sim::walls`: a triangular lattice per wall,
+/// plus its backing lattice), both walls.
+fn wall_particles(p: &SimParams) -> usize {
+    let crate::sim::CellKind::WallShear(wp) = &p.cell.kind else {
+        return 0;
+    };
+    let (nx, nz) = crate::sim::walls::lattice_counts(wp);
+    let backing = wp.backing_diameter.map_or(0, |db| {
+        let (bx, bz, _, _) = crate::sim::walls::backing_lattice(wp, db);
+        bx * bz
+    });
+    2 * (nx * nz + backing)
+}
+
+/// Every length of the scene, as written (mean diameters or metres) and in metres.
+fn lengths(r: &Resolved) -> Vec<Length> {
+    let p = &r.params;
+    let d = p.particles.diameter;
+    let m = |key, v: f64| Length {
+        key,
+        value: v,
+        unit: "m",
+        metres: v,
+    };
+    let md = |key, v: f64| Length {
+        key,
+        value: v / d,
+        unit: "mean diameters",
+        metres: v,
+    };
+    let mut out = vec![m("particles.diameter", d)];
+    if let crate::sim::CellKind::WallShear(wp) = &p.cell.kind {
+        out.push(md("cell.gap", wp.gap));
+        out.push(md("cell.size_xz[0]", wp.size_xz[0]));
+        out.push(md("cell.size_xz[1]", wp.size_xz[1]));
+        out.push(m("cell.wall_particle_diameter", wp.wall_diameter));
+        out.push(m("cell.wall_spacing", wp.wall_spacing));
+        if let Some(db) = wp.backing_diameter {
+            out.push(m("cell.backing_diameter", db));
+        }
+    }
+    if let Some(pr) = &r.profiles {
+        // Written as profiles.bins_per_diameter: the bin width is its inverse.
+        out.push(md(
+            "profiles bin width (1/profiles.bins_per_diameter)",
+            pr.bin_width,
+        ));
+    }
+    out
+}
+
 /// Bond-number bounds (laws.md §11; Rognon et al. 2008): below ~1 cohesion barely changes
 /// μ(I); beyond ~10 μ rises strongly, φ drops, the flow localises and aggregates form.
 pub const BOND_WEAK: f64 = 1.0;
@@ -122,9 +223,10 @@ fn regime_of_bond(bo: f64) -> &'static str {
     }
 }
 
-/// The plan of a validated scene, with the engine's collision time and time step.
-pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64) -> Plan {
+/// The plan of a validated scene, with its collision time and time step (`plan_timestep`).
+pub fn plan(cfg: &SceneConfig, r: &Resolved, ts: &Timestep) -> Plan {
     let p: &SimParams = &r.params;
+    let timestep = ts.timestep;
     let (pressure, solid_fraction) = match p.control.target {
         Target::Pressure(x) => (Some(x), None),
         Target::SolidFraction(x) => (None, Some(x)),
@@ -181,10 +283,10 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
             let st = stokes_number(p.particles.density, p.control.shear_rate, d, f.viscosity);
             let iv = pressure.map(|pr| f.viscosity * p.control.shear_rate / pr);
             format!(
-                "interstitial fluid: η_f = {:e} Pa s, ρ_f = {:e} kg/m³; Stokes number St = ρs γ̇ d²/η_f = {st:.3e} ({}){}; {}",
+                "interstitial fluid: η_f = {:e} Pa s, ρ_f = {:e} kg/m³; Stokes number St = ρs γ̇ d²/η_f = I²/Iv = {st:.3e} ({}){}; {}",
                 f.viscosity,
                 f.density,
-                if st < 1.0 { "viscous regime" } else { "grain inertia dominates" },
+                if st < MIXED_NUMBER_VISCOUS_WEIGHT { "viscous regime, St < 2" } else { "grain inertia dominates, St ≥ 2" },
                 iv.map(|x| format!(", Iv = η_f γ̇/P = {x:.3e}")).unwrap_or_default(),
                 if cfg.lubrication.is_some() { "lubrication forces on" } else { "no fluid force on the grains (no [lubrication])" }
             )
@@ -218,8 +320,21 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
             "mixture of materials: friction and stiffness per pair of species (the pair table; unlike species mix by geometric mean, springs in series / E*, G*)".into(),
         );
     }
+    let viscous_number = match (&r.fluid, pressure) {
+        (Some(f), Some(pr)) if !force_driven => Some(f.viscosity * p.control.shear_rate / pr),
+        _ => None,
+    };
+    let mixed_number = inertial_number
+        .zip(viscous_number)
+        .map(|(i, iv)| (i * i + MIXED_NUMBER_VISCOUS_WEIGHT * iv).sqrt());
     match (inertial_number, &wall_force_estimate) {
-        (Some(i), _) => physics.push(format!("flow regime: {}", regime_of_i(i))),
+        (Some(i), _) => physics.push(format!(
+            "flow regime: {}",
+            match viscous_number {
+                Some(iv) => regime_of_suspension(i, iv),
+                None => regime_of_i(i).to_string(),
+            }
+        )),
         (None, Some(e)) => physics.push(match e.inertial_number {
             Some(i) if i > 0.0 => format!(
                 "flow regime (estimate, τ/P = {:.3} → I ≈ {i:.2e}): {}",
@@ -249,6 +364,12 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
         None => physics
             .push("stiffness: κ = kn/(P d) follows from the measured P at this imposed φ".into()),
     }
+    if let Some(l) = &ts.limit {
+        physics.push(format!(
+            "time step: Δt = {timestep:.4e} s is set by {}, {:.3}× shorter than run.timestep_fraction × t_c = {:.4e} s",
+            l.by, l.factor, l.contact_timestep
+        ));
+    }
     let mut warnings = r.warnings.clone();
     if p.particles.count < FEW_PARTICLES {
         warnings.push(format!(
@@ -268,8 +389,11 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
             "frictionless grains: μ(I) is low (μs ≈ 0.1) and φ near random close packing".into(),
         );
     }
+    let wall_particles = wall_particles(p);
     Plan {
         particles: p.particles.count,
+        wall_particles,
+        lengths: lengths(r),
         model: cfg.contact.model.as_str(),
         pressure,
         solid_fraction,
@@ -279,14 +403,19 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, collision_time: f64, timestep: f64)
         stiffness_number,
         bond_number,
         timestep_fraction: p.run.timestep_fraction,
-        collision_time,
+        collision_time: ts.collision_time,
         timestep,
+        timestep_limit: ts.limit.clone(),
+        viscous_number,
+        mixed_number,
         strain: p.run.strain,
         steady_strain: steady,
         block_strain,
         expected_blocks,
         shear_steps,
-        estimated_wall_s: p.particles.count as f64 * shear_steps / NOMINAL_PARTICLE_STEPS_PER_S,
+        // The engine steps the wall particles too.
+        estimated_wall_s: (p.particles.count + wall_particles) as f64 * shear_steps
+            / NOMINAL_PARTICLE_STEPS_PER_S,
         nominal_particle_steps_per_s: NOMINAL_PARTICLE_STEPS_PER_S,
         physics,
         warnings,

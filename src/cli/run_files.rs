@@ -1,0 +1,39 @@
+//! The file-writing pieces every part of `rheocal run` shares (`run`, `run_walls`,
+//! `run_snapshots`): atomic writes, a summary value with its error bar, and the provenance
+//! line of a run's CSV files. They sit here so that `run` imports its parts and the parts
+//! import only this file: no import runs back from a part to `run`.
+
+use super::CliError;
+use rheocal::measure::Estimate;
+use rheocal::scene::Scene;
+use serde_json::{json, Map, Value};
+use std::io::Write;
+use std::path::Path;
+
+/// Write `text` to `path` atomically: a temporary file in the same folder, then rename.
+pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
+    let tmp = path.with_extension("tmp");
+    let mut f = std::fs::File::create(&tmp)
+        .map_err(|e| CliError::failed(format!("cannot write {}: {e}", tmp.display())))?;
+    f.write_all(text.as_bytes())?;
+    f.sync_all()?;
+    std::fs::rename(&tmp, path)
+        .map_err(|e| CliError::failed(format!("cannot write {}: {e}", path.display())))
+}
+
+/// `name` and `name_err` of an estimate into a summary map.
+pub fn put(map: &mut Map<String, Value>, name: &str, e: Estimate) {
+    map.insert(name.into(), json!(e.value));
+    map.insert(format!("{name}_err"), json!(e.err));
+}
+
+/// The provenance line of a run's CSV files: version, scene hash, seed and scene file.
+pub fn provenance(scene: &Scene) -> String {
+    format!(
+        "rheocal {} scene_hash {} seed {} scene {}",
+        env!("CARGO_PKG_VERSION"),
+        scene.hash,
+        scene.params().run.seed,
+        scene.file
+    )
+}
