@@ -186,10 +186,14 @@ fn a_failed_run_says_so_in_its_quality_with_the_numbers_behind_it() {
     let miss = (num(&s, "I") - 5.0).abs() / 5.0;
     assert!((num(&i["figures"], "relative_miss") / miss - 1.0).abs() < 1e-12);
     assert_eq!(num(&i["figures"], "tolerance"), 0.1);
-    if let Some(pr) = reasons.iter().find(|r| r["code"] == "pressure_off_target") {
-        let miss = (num(&s, "P") - P_IMPOSED).abs() / P_IMPOSED;
-        assert!((num(&pr["figures"], "relative_miss") / miss - 1.0).abs() < 1e-12);
-    }
+    // σyy ends two orders of magnitude above the target (13 000 % with seed 3).
+    let pr = reasons
+        .iter()
+        .find(|r| r["code"] == "pressure_off_target")
+        .unwrap_or_else(|| panic!("{label}"));
+    let miss = (num(&s, "P") - P_IMPOSED).abs() / P_IMPOSED;
+    assert!(miss > 10.0, "P = {}", num(&s, "P"));
+    assert!((num(&pr["figures"], "relative_miss") / miss - 1.0).abs() < 1e-12);
     assert!(stderr.contains(&format!("quality {label}")), "{stderr}");
     // The sign convention of N1 and N2 is stated beside the numbers.
     let n = s["normal_stress_definitions"].as_str().unwrap();
