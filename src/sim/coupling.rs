@@ -84,9 +84,17 @@ pub trait Coupling: Send + Sync {
     fn explicit_rate(&self, _w: &World) -> f64 {
         0.0
     }
+    /// What those explicit terms are, for messages ("lubrication resistances …").
+    fn explicit_terms(&self) -> &'static str {
+        self.name()
+    }
     /// Any other bound on Δt it has, s.
     fn timestep_limit(&self, _w: &World) -> f64 {
         f64::INFINITY
+    }
+    /// What sets that bound, for messages.
+    fn timestep_limit_reason(&self) -> &'static str {
+        self.name()
     }
     /// The particles are about to be re-sorted: keep what is indexed by local order.
     fn before_resort(&mut self, _w: &World) {}
@@ -122,4 +130,41 @@ pub trait Coupling: Send + Sync {
 pub fn lightest_sphere(w: &World, density: f64) -> (f64, f64) {
     let r = w.radius.iter().cloned().fold(f64::INFINITY, f64::min);
     (r, density * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+}
+
+/// The bound the couplings put on Δt, and what sets it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CouplingStep {
+    /// s.
+    pub dt: f64,
+    pub by: String,
+}
+
+/// The couplings' bound on Δt for world `w` (see the module doc), `None` when they set none:
+/// `COUPLING_DT_SAFETY` · 2/Σ explicit rates, or a coupling's own bound if that is smaller.
+pub fn coupling_timestep(couplings: &[Box<dyn Coupling>], w: &World) -> Option<CouplingStep> {
+    let rate: f64 = couplings
+        .iter()
+        .fold(0.0, |sum, c| sum + c.explicit_rate(w));
+    let mut bound = (rate > 0.0).then(|| {
+        let terms: Vec<&str> = couplings
+            .iter()
+            .filter(|c| c.explicit_rate(w) > 0.0)
+            .map(|c| c.explicit_terms())
+            .collect();
+        CouplingStep {
+            dt: COUPLING_DT_SAFETY * (2.0 / rate),
+            by: format!("the explicit {}", terms.join(" with the ")),
+        }
+    });
+    for c in couplings {
+        let dt = c.timestep_limit(w);
+        if bound.as_ref().is_none_or(|b| dt < b.dt) && dt.is_finite() {
+            bound = Some(CouplingStep {
+                dt,
+                by: c.timestep_limit_reason().to_string(),
+            });
+        }
+    }
+    bound
 }

@@ -261,6 +261,14 @@ impl Coupling for LubricationStage {
         LUBRICATED_NEIGHBOURS_AT_FLOOR * pair_rate
     }
 
+    fn explicit_terms(&self) -> &'static str {
+        "lubrication resistances (tangential, rolling, twisting) of the lightest pair"
+    }
+
+    fn timestep_limit_reason(&self) -> &'static str {
+        "the Maxwell spring of the lubricated normal law (2 √(m*/k_n))"
+    }
+
     /// The Maxwell spring's own explicit bound 2√(m*/k_n) for the lightest pair.
     fn timestep_limit(&self, w: &World) -> f64 {
         let (_, m) = lightest_sphere(w, self.density);

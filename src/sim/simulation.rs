@@ -4,7 +4,7 @@
 use super::blowup::EnergyGuard;
 use super::body_force::BodyForce;
 use super::contact::ContactModel;
-use super::coupling::COUPLING_DT_SAFETY;
+use super::coupling::coupling_timestep;
 use super::fluid_couplings::couplings_for;
 use super::forces::{ContactForces, LawForces};
 use super::packing::Packing;
@@ -308,16 +308,8 @@ impl Simulation {
             &self.world.species,
         );
         self.dt = self.params.run.timestep_fraction * self.t_c;
-        let w = &self.world;
-        let couplings = &self.pipe.couplings;
-        let rate: f64 = couplings
-            .iter()
-            .fold(0.0, |sum, c| sum + c.explicit_rate(w));
-        if rate > 0.0 {
-            self.dt = self.dt.min(COUPLING_DT_SAFETY * (2.0 / rate));
-        }
-        for c in couplings {
-            self.dt = self.dt.min(c.timestep_limit(w));
+        if let Some(bound) = coupling_timestep(&self.pipe.couplings, &self.world) {
+            self.dt = self.dt.min(bound.dt);
         }
     }
 

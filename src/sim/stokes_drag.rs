@@ -122,6 +122,10 @@ impl Coupling for StokesDragCoupling {
         "stokes-drag"
     }
 
+    fn explicit_terms(&self) -> &'static str {
+        "Stokes drag of the lightest sphere"
+    }
+
     /// The larger relaxation rate of the lightest sphere, the rotational one 10π η d/m.
     fn explicit_rate(&self, w: &World) -> f64 {
         let (r, m) = lightest_sphere(w, self.density);
