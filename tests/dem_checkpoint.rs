@@ -7,7 +7,7 @@ mod dem_support;
 use dem_support::*;
 use rheocal::sim::blowup::ENERGY_BOUND_FACTOR;
 use rheocal::sim::checkpoint::{Checkpoint, RunClock};
-use rheocal::sim::simulation::ShearObserver;
+use rheocal::sim::ShearObserver;
 use rheocal::sim::*;
 
 const STRAIN: f64 = 0.6;

@@ -3,7 +3,7 @@
 //! before φ = 0.3), at the target φ unless the cell had to be dilated, and then only a little.
 mod dem_support;
 use dem_support::*;
-use rheocal::sim::prepare::{insert_random, INSERT_GROWTH, INSERT_SOLID_FRACTION};
+use rheocal::sim::insert::{insert_random, INSERT_GROWTH, INSERT_SOLID_FRACTION};
 use rheocal::sim::vec3::*;
 
 #[test]

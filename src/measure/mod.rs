@@ -38,7 +38,6 @@ pub mod rheology;
 pub mod steady;
 pub mod suspension;
 pub mod timeseries;
-pub mod wall_fluctuations;
 pub mod wall_profiles;
 
 pub use observables::{FrictionDefinition, Grains};

@@ -1,5 +1,5 @@
 //! The collision time and Δt of a scene from its parameters alone, for `rheocal plan`: the
-//! grain radii the engine would draw (`sim::prepare::draw_radii`, same seed, so the same
+//! grain radii the engine would draw (`sim::insert::draw_radii`, same seed, so the same
 //! smallest grain) and one radius per kind of wall particle, fed to the engine's own
 //! `sim::timestep::collision_time` and the couplings' `coupling::coupling_timestep`. No
 //! particle is placed: the value is the engine's (`Simulation::collision_time`, `timestep`) without
@@ -8,10 +8,11 @@
 use crate::sim::cell::LeesEdwardsCell;
 use crate::sim::contact::ContactModel;
 use crate::sim::coupling::coupling_timestep;
-use crate::sim::fluid_couplings::couplings_for;
-use crate::sim::prepare::{draw_radii, validate};
+use crate::sim::fluid::couplings_for;
+use crate::sim::insert::draw_radii;
 use crate::sim::rng::Rng;
 use crate::sim::timestep::collision_time;
+use crate::sim::validate::validate;
 use crate::sim::world::World;
 use crate::sim::{CellKind, SimParams};
 use serde::Serialize;

@@ -15,7 +15,7 @@ use std::path::Path;
 
 /// Largest Δt / t_c accepted: the engine's limit (`sim::simulation`), checked here too so a
 /// scene is refused with its key path before anything is built.
-pub const MAX_TIMESTEP_FRACTION: f64 = crate::sim::simulation::MAX_TIMESTEP_FRACTION;
+pub const MAX_TIMESTEP_FRACTION: f64 = crate::sim::validate::MAX_TIMESTEP_FRACTION;
 /// Above this Δt / t_c a warning: the restitution and the overlaps are resolved only coarsely.
 pub const WARN_TIMESTEP_FRACTION: f64 = 0.1;
 /// Default Δt / t_c (the example; restitution resolved to well under 1 %).

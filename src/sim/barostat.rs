@@ -26,6 +26,11 @@
 //! During shear the controlled axis is y (σyy = P, the stress on the shear plane); during
 //! preparation all three axes follow the mean pressure p = tr σ / 3.
 
+/// Below this fraction of the target pressure the isotropic controller compresses at its cap
+/// (a gas, no contact network yet); the wall drive likewise lets a loaded top wall descend
+/// at its loose-fill speed.
+pub const PREP_GAS_FRACTION: f64 = 0.1;
+
 /// Moving-average time of the stiffness during shear, in units of strain (τ = this / γ̇).
 pub const STIFFNESS_SMOOTHING_STRAIN: f64 = 0.5;
 

@@ -18,9 +18,9 @@
 //! not a flow but a blow-up; an exponential instability crosses any such bound within a few
 //! steps, so F can be generous.
 
+use super::error::SimError;
+use super::forces::ContactSums;
 use super::params::{SimParams, Target};
-use super::pipeline::Pipeline;
-use super::simulation::SimError;
 use super::vec3::norm2;
 use super::world::World;
 
@@ -39,12 +39,12 @@ pub struct EnergyGuard {
 }
 
 impl EnergyGuard {
-    /// The bound for shearing the periodic cell `w` now (the pipeline holds the contact sums
-    /// of the last step): v_ref² = (γ̇ L_y)² + p/ρs.
-    pub fn for_shear(w: &World, pipe: &Pipeline, p: &SimParams) -> EnergyGuard {
+    /// The bound for shearing the periodic cell `w` now (`contact` the contact sums of the
+    /// last step): v_ref² = (γ̇ L_y)² + p/ρs.
+    pub fn for_shear(w: &World, contact: &ContactSums, p: &SimParams) -> EnergyGuard {
         let mass: f64 = w.inv_mass.iter().map(|im| 1.0 / im).sum();
         let volume = w.cell.volume();
-        let fl = pipe.contact.fl;
+        let fl = contact.fl;
         let contact_pressure = (fl[0][0] + fl[1][1] + fl[2][2]) / (3.0 * volume);
         let target = match p.control.target {
             Target::Pressure(t) => t,

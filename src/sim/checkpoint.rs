@@ -34,14 +34,15 @@
 //! length, or whose checksum fails, is refused with one line, and left as it is.
 
 use super::coupling::CouplingStress;
+use super::error::SimError;
 use super::forces::ContactSums;
 use super::integrate::KineticSums;
 use super::params::CellKind;
+use super::sample::Sample;
 use super::saved_pairs::{state_codec, SavedPairs};
-use super::simulation::{Sample, SimError, Simulation};
+use super::simulation::Simulation;
 use super::vec3::V3;
-use super::wall_shear::WallRun;
-use super::walls::WallLayout;
+use super::walls::{WallLayout, WallRun};
 use super::world::World;
 use bincode::Options;
 use serde::de::DeserializeOwned;

@@ -14,14 +14,18 @@ pub mod barostat;
 pub mod blowup;
 pub mod body_force;
 pub mod cell;
+pub mod cell_grid;
 pub mod checkpoint;
 pub mod contact;
 pub mod coupling;
-pub mod fluid_couplings;
+pub mod error;
+pub mod fluid;
 pub mod forces;
+pub mod insert;
 pub mod integrate;
 pub mod loads;
-pub mod lubrication_stage;
+/// The lubrication films' old path (`fluid::lubrication`).
+pub use fluid::lubrication as lubrication_stage;
 pub mod neighbour;
 pub mod neighbour_levels;
 pub mod packing;
@@ -30,20 +34,28 @@ pub mod params;
 pub mod periodic_shear;
 pub mod pipeline;
 pub mod prepare;
+pub mod prepare_limits;
 pub mod presets;
 pub mod rattlers;
 pub mod rng;
+pub mod sample;
 pub mod saved_pairs;
+pub mod shear_drive;
+pub mod shear_loop;
 pub mod simulation;
-pub mod stokes_drag;
+/// The Stokes drag's old path (`fluid::stokes_drag`).
+pub use fluid::stokes_drag;
 pub mod timestep;
+pub mod validate;
 pub mod vec3;
+pub mod wall_fluctuations;
 pub mod wall_packing;
 pub mod wall_shear;
 pub mod walls;
 pub mod world;
 
+pub use error::SimError;
 pub use params::*;
-pub use simulation::{
-    PrepReport, Sample, ShearObserver, ShearPlan, ShearReport, SimError, Simulation,
-};
+pub use sample::{PrepReport, Sample, ShearReport};
+pub use shear_drive::{ShearObserver, ShearPlan};
+pub use simulation::Simulation;

@@ -16,7 +16,8 @@
 //! a linear merge, no hashing. On a re-sort the old pairs are first renamed to the new
 //! indices (i < j restored by swapping, which flips the sign of the history) and sorted.
 
-use super::cell::{wrap_coord, LeesEdwardsCell};
+use super::cell::wrap_coord;
+use super::cell_grid::{listed, Grid};
 use super::contact::EffectiveMass;
 use super::neighbour_levels::{self as levels, LevelGrids};
 use super::vec3::*;
@@ -64,9 +65,6 @@ struct Carried {
 const SEARCH_MIN_LEN: usize = 64;
 /// Initial per-particle capacity of the candidate buffer (grows on overflow).
 const INITIAL_ROW_CAPACITY: usize = 32;
-/// Fewer cells than this along an axis: the 27-cell stencil would visit a cell twice, so
-/// the all-pairs search is used instead (small test systems only).
-const MIN_CELLS_PER_AXIS: usize = 3;
 
 #[derive(Debug, Default)]
 pub struct PairList {
@@ -193,43 +191,6 @@ impl<'a> PairsMut<'a> {
                 );
             }
         }
-    }
-}
-
-/// The linked-cell grid of a build (also one level of `neighbour_levels`).
-#[derive(Clone, Copy, Debug, Default)]
-pub(super) struct Grid {
-    pub(super) n: [usize; 3],
-    pub(super) w: V3,
-}
-
-impl Grid {
-    fn new(cell: &LeesEdwardsCell, reach: f64) -> Option<Grid> {
-        let mut n = [0usize; 3];
-        let mut w = [0.0; 3];
-        for a in 0..3 {
-            n[a] = (cell.l[a] / reach).floor() as usize;
-            if n[a] < MIN_CELLS_PER_AXIS {
-                return None;
-            }
-            w[a] = cell.l[a] / n[a] as f64;
-        }
-        Some(Grid { n, w })
-    }
-    #[inline(always)]
-    pub(super) fn coord(&self, x: f64, a: usize) -> usize {
-        ((x / self.w[a]) as usize).min(self.n[a] - 1)
-    }
-    #[inline(always)]
-    pub(super) fn index(&self, c: [usize; 3]) -> usize {
-        c[0] + self.n[0] * (c[1] + self.n[1] * c[2])
-    }
-    pub(super) fn of(&self, p: V3) -> usize {
-        self.index([
-            self.coord(p[0], 0),
-            self.coord(p[1], 1),
-            self.coord(p[2], 2),
-        ])
     }
 }
 
@@ -560,14 +521,6 @@ impl PairList {
     pub fn is_empty(&self) -> bool {
         self.j.is_empty()
     }
-}
-
-/// Is j a neighbour of i (i < j within Ri + Rj + skin, minimum image)?
-#[inline(always)]
-pub(super) fn listed(w: &World, i: usize, j: usize, skin: f64) -> bool {
-    let d = w.cell.min_image(sub(w.pos[i], w.pos[j]));
-    let reach = w.radius[i] + w.radius[j] + skin;
-    norm2(d) < reach * reach
 }
 
 #[inline(always)]

@@ -15,7 +15,7 @@
 //! the single grid).
 
 use super::cell::wrap_coord;
-use super::neighbour::{listed, Grid};
+use super::cell_grid::{listed, Grid};
 use super::world::{World, GRAIN};
 
 /// Radii at least this factor apart go to different levels (log2 bins of R / R_min).

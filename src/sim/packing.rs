@@ -2,7 +2,7 @@
 //! global-id order — enough to restart shear from a prepared state.
 
 use super::cell::LeesEdwardsCell;
-use super::simulation::SimError;
+use super::error::SimError;
 use super::vec3::V3;
 use super::world::World;
 use serde::{Deserialize, Serialize};

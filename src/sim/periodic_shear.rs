@@ -5,9 +5,12 @@
 
 use super::barostat::{Barostat, STIFFNESS_SMOOTHING_STRAIN};
 use super::blowup::EnergyGuard;
+use super::error::SimError;
 use super::params::Target;
 use super::pipeline::Control;
-use super::simulation::{Sample, ShearDrive, ShearPlan, SimError, Simulation, SHEAR_DILATION_CAP};
+use super::sample::Sample;
+use super::shear_drive::{ShearDrive, ShearPlan};
+use super::simulation::{Simulation, SHEAR_DILATION_CAP};
 
 /// The shear drive of the periodic cell.
 pub(super) struct PeriodicDrive {
@@ -96,6 +99,6 @@ impl ShearDrive for PeriodicDrive {
     }
 
     fn energy_guard(&self, sim: &Simulation) -> EnergyGuard {
-        EnergyGuard::for_shear(&sim.world, &sim.pipe, &sim.params)
+        EnergyGuard::for_shear(&sim.world, &sim.pipe.contact, &sim.params)
     }
 }

@@ -7,14 +7,14 @@
 //! law); the step itself is compiled once. Couplings plug in through `coupling::Coupling`:
 //! the step holds them as a list and calls their hooks, and never names one.
 
-use super::barostat::Barostat;
+use super::barostat::{Barostat, PREP_GAS_FRACTION};
 use super::body_force::BodyForce;
 use super::coupling::{Coupling, CouplingStress, LoadsMut};
+use super::error::SimError;
 use super::forces::{ContactForces, ContactSums};
 use super::integrate::{advance, kinetic_now, KineticSums};
 use super::loads::ParticleLoads;
 use super::neighbour::PairList;
-use super::simulation::SimError;
 use super::vec3::*;
 use super::walls::{drive_top_wall, WallControl, WallSums};
 use super::world::World;
@@ -25,8 +25,6 @@ use std::time::Instant;
 pub const RESORT_EVERY_BUILDS: u64 = 20;
 /// A contact overlapping more than this fraction of Ri + Rj means the run has blown up.
 pub const BLOWUP_OVERLAP_RATIO: f64 = 0.2;
-/// Below this fraction of the target pressure the isotropic controller compresses at its cap.
-pub const PREP_GAS_FRACTION: f64 = 0.1;
 /// Particles per parallel task of the coupling-load passes (amortises rayon's task overhead).
 const LOAD_MIN_LEN: usize = 256;
 

@@ -5,148 +5,25 @@ use super::blowup::EnergyGuard;
 use super::body_force::BodyForce;
 use super::contact::ContactModel;
 use super::coupling::coupling_timestep;
-use super::fluid_couplings::couplings_for;
+pub use super::error::SimError;
+use super::fluid::couplings_for;
 use super::forces::{ContactForces, LawForces};
-use super::packing::Packing;
+use super::insert::insert_random;
 use super::params::{CellKind, SimParams};
 use super::pipeline::{Control, Pipeline, StageTimes};
-use super::prepare::{insert_random, validate};
+pub use super::sample::{PrepReport, Sample, ShearReport};
 use super::timestep::collision_time;
-use super::vec3::V3;
-use super::walls::WallLayout;
+use super::validate::validate;
+use super::walls::{WallLayout, WallRun};
 use super::world::World;
 use crate::with_contact_law;
-use std::path::Path;
 use std::time::Instant;
 
-/// Largest accepted run.timestep_fraction (Δt / t_c).
-pub const MAX_TIMESTEP_FRACTION: f64 = 0.2;
+pub use super::validate::MAX_TIMESTEP_FRACTION;
 /// Verlet skin as a fraction of the mean diameter.
 pub const SKIN_FRACTION: f64 = 0.15;
 /// During shear at imposed pressure, |ε̇_yy| ≤ this × √(P/ρs)/d (the inertial rate).
 pub const SHEAR_DILATION_CAP: f64 = 0.1;
-
-/// An instantaneous measurement of the whole cell. Stresses are compression-positive:
-/// σyy = P > 0 under load, and in shear with v_x = γ̇ y, σxy < 0, so μ = −σxy/σyy.
-#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Sample {
-    /// Accumulated shear strain of the shear phase.
-    pub strain: f64,
-    /// Time since the start of the shear phase, s.
-    pub time: f64,
-    /// Contact (Love–Weber) part of the stress tensor, Pa, row-major [[xx,xy,xz],[yx,yy,yz],[zx,zy,zz]].
-    pub stress_contact: [[f64; 3]; 3],
-    /// Kinetic part from velocity fluctuations about the streaming profile, Pa.
-    pub stress_kinetic: [[f64; 3]; 3],
-    /// Lubrication parts (seed 000 eq. 13): from the normal and from the tangential
-    /// lubrication forces, Pa (zero for dry grains).
-    pub stress_lub_normal: [[f64; 3]; 3],
-    pub stress_lub_shear: [[f64; 3]; 3],
-    /// Fluid-pressure part (pore-pressure couplings; zero without one), Pa.
-    #[serde(default)]
-    pub stress_fluid: [[f64; 3]; 3],
-    /// Solid volume fraction φ.
-    pub solid_fraction: f64,
-    /// Mean number of contacts per particle (touching pairs ×2 / N).
-    pub coordination: f64,
-    /// Coordination of the force-bearing backbone, rattlers (fewer than 2 contacts, removed
-    /// recursively) excluded: Z* = 2 C*/N* (see `rattlers`).
-    pub coordination_nonrattler: f64,
-    /// Fraction of the particles that are rattlers.
-    pub rattler_fraction: f64,
-    /// Granular temperature T = ⟨|δv|²⟩/3 (unweighted mean over particles), m²/s².
-    pub granular_temperature: f64,
-    /// Imposed shear rate at this sample, 1/s.
-    pub shear_rate: f64,
-    /// Cell edge lengths, m.
-    pub cell: [f64; 3],
-    /// Mean overlap / mean diameter over the contacts (δ/(Ri+Rj) averaged).
-    pub mean_overlap: f64,
-    /// Total kinetic energy (translational fluctuating part + rotational), J.
-    pub kinetic_energy: f64,
-    /// Elastic energy stored in the normal springs, J.
-    pub elastic_energy: f64,
-    /// Walled cells: mean contact force of the grains on the bottom and the top wall over the
-    /// interval since the previous sample, N (zero in periodic cells).
-    pub wall_force: [V3; 2],
-    /// Walled cells: mean x velocity of the top wall over that interval, m/s.
-    pub wall_velocity: f64,
-    /// Walled cells: the gap between the inner wall surfaces, m.
-    pub gap: f64,
-}
-
-impl Sample {
-    /// Total compression-positive stress (contact + lubrication + fluid + kinetic), Pa.
-    pub fn stress(&self) -> [[f64; 3]; 3] {
-        let mut s = self.stress_contact;
-        for a in 0..3 {
-            for b in 0..3 {
-                s[a][b] += self.stress_kinetic[a][b]
-                    + self.stress_lub_normal[a][b]
-                    + self.stress_lub_shear[a][b]
-                    + self.stress_fluid[a][b];
-            }
-        }
-        s
-    }
-    /// μ = −σxy/σyy of the total stress (the shear-plane definition).
-    pub fn friction(&self) -> f64 {
-        let s = self.stress();
-        -0.5 * (s[0][1] + s[1][0]) / s[1][1]
-    }
-}
-
-/// What preparation did.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct PrepReport {
-    pub steps: u64,
-    pub wall_s: f64,
-    pub solid_fraction: f64,
-    /// Mean pressure tr σ/3 at the end, Pa.
-    pub pressure: f64,
-}
-
-/// What a shear phase did.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct ShearReport {
-    pub steps: u64,
-    pub wall_s: f64,
-}
-
-/// A run that cannot go on.
-#[derive(Clone, Debug, PartialEq)]
-pub enum SimError {
-    /// Parameters the engine cannot run with (a message naming the parameter).
-    BadParams(String),
-    /// NaN/inf or an energy blow-up: the step, the particle and the likely cause.
-    BlowUp {
-        step: u64,
-        particle: usize,
-        what: String,
-    },
-    Io(String),
-}
-
-impl std::fmt::Display for SimError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SimError::BadParams(m) => write!(f, "{m}"),
-            SimError::BlowUp {
-                step,
-                particle,
-                what,
-            } => {
-                write!(
-                    f,
-                    "simulation blew up at step {step}, particle {particle}: {what}"
-                )
-            }
-            SimError::Io(m) => write!(f, "{m}"),
-        }
-    }
-}
-
-impl std::error::Error for SimError {}
 
 /// Run `$body` inside the thread pool with the contact pass, the pipeline, the world and Δt
 /// borrowed.
@@ -184,68 +61,9 @@ pub struct Simulation {
     /// Steps taken in the shear phase so far (a resumed run continues the count).
     pub(super) shear_steps: u64,
     /// A wall-shear cell's shear-phase state (set when its shear starts; checkpointed).
-    pub(super) wall_run: Option<super::wall_shear::WallRun>,
+    pub(super) wall_run: Option<WallRun>,
     /// The energy bound checked after every step of the shear phase (see `blowup`).
-    guard: Option<EnergyGuard>,
-}
-
-/// What a shear phase reports besides its end, for every cell kind: the state between the
-/// steps of a sample interval (walled cells take several per sample for their profiles), each
-/// sample with the simulation at that moment, and a checkpoint now and then.
-pub trait ShearObserver {
-    /// The state between two steps of a sample interval (`ShearPlan::snapshots` per sample,
-    /// the last at the sample); by default nothing.
-    fn snapshot(&mut self, _w: &World, _list: &super::neighbour::PairList) {}
-    /// A sample of the cell, and the simulation right after it (outputs that keep their own
-    /// cadence, e.g. particle snapshots, read it).
-    fn sample(&mut self, s: &Sample, sim: &Simulation) -> Result<(), SimError>;
-    /// The simulation at a checkpoint (right after a sample).
-    fn checkpoint(&mut self, _sim: &Simulation) -> Result<(), SimError> {
-        Ok(())
-    }
-}
-
-/// A plain sample callback as an observer without checkpoints.
-struct SampleFn<'a>(&'a mut dyn FnMut(&Sample));
-
-impl ShearObserver for SampleFn<'_> {
-    fn sample(&mut self, s: &Sample, _sim: &Simulation) -> Result<(), SimError> {
-        (self.0)(s);
-        Ok(())
-    }
-}
-
-/// How long a shear phase lasts and how often it reports.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ShearPlan {
-    /// Shear strain of the whole shear phase, counted from its start (a simulation restored
-    /// from a checkpoint goes on where it stopped).
-    pub strain: f64,
-    /// Strain between samples.
-    pub sample_strain: f64,
-    /// Strain between checkpoints (∞ for none; none at the very end).
-    pub checkpoint_strain: f64,
-    /// Observer snapshots per sample interval, evenly spaced, the last at the sample.
-    pub snapshots: u64,
-}
-
-/// The cell kind's side of the one shear loop (`Simulation::shear`): how long the next
-/// sample interval is, what drives the cell, what a sample is, and when a checkpoint is due.
-/// Intervals follow from the saved shear-phase state alone, so an interrupted and resumed
-/// run samples and checkpoints on the same steps.
-pub(super) trait ShearDrive {
-    /// Steps of the next sample interval; 0 when the phase is over.
-    fn next_interval(&mut self, sim: &Simulation) -> u64;
-    /// What moves the cell during the interval.
-    fn control(&self) -> Control;
-    /// Called before the interval's first step.
-    fn begin_interval(&mut self, _sim: &mut Simulation) {}
-    /// The interval of `steps` is over: advance the shear-phase clocks, take the sample.
-    fn end_interval(&mut self, sim: &mut Simulation, steps: u64) -> Result<Sample, SimError>;
-    /// Whether a checkpoint is due after the interval that began at strain `before`.
-    fn checkpoint_due(&self, sim: &Simulation, before: f64) -> bool;
-    /// The energy bound of this phase.
-    fn energy_guard(&self, sim: &Simulation) -> EnergyGuard;
+    pub(super) guard: Option<EnergyGuard>,
 }
 
 impl Simulation {
@@ -300,7 +118,7 @@ impl Simulation {
     /// Δt = run.timestep_fraction × t_c, or less if the couplings need it: Δt ≤
     /// `COUPLING_DT_SAFETY` · 2/Σ (explicit damping rates) and each coupling's own bound
     /// (see `coupling`).
-    fn derive_timestep(&mut self) {
+    pub(super) fn derive_timestep(&mut self) {
         self.t_c = collision_time(
             &self.model,
             &self.params,
@@ -316,7 +134,7 @@ impl Simulation {
     /// Fresh couplings for the current world (`fluid_couplings`). Dry grains have none and
     /// keep their pipeline as it is (no extra force evaluation: a dry run is the same as
     /// without fluid code, step for step).
-    fn reset_couplings(&mut self) -> Result<(), SimError> {
+    pub(super) fn reset_couplings(&mut self) -> Result<(), SimError> {
         if self.params.suspension.is_none() {
             return Ok(());
         }
@@ -444,50 +262,6 @@ impl Simulation {
         self.advance(steps, Control::Fixed)
     }
 
-    /// Isotropic compression to the target pressure or solid fraction. The grains are packed
-    /// dry (a suspension's lubrication would only slow the compression of the initial gas);
-    /// lubrication acts again from the first step after.
-    pub fn prepare(&mut self) -> Result<PrepReport, SimError> {
-        if self.walls.is_some() {
-            return super::wall_shear::prepare_walls(self);
-        }
-        self.pipe.set_couplings(Vec::new());
-        let report = super::prepare::prepare(self);
-        self.reset_couplings()?;
-        report
-    }
-
-    /// Save the prepared packing: the grains' positions and diameters of a periodic cell, the
-    /// whole prepared state of a wall cell (`wall_packing`).
-    pub fn save_packing(&self, path: &Path) -> Result<(), SimError> {
-        if self.walls.is_some() {
-            return super::wall_packing::save(self, path);
-        }
-        Packing::of(&self.world).save(path)
-    }
-    /// Replace the world by a saved packing: a periodic one at rest, Δt re-derived from its
-    /// diameters; a wall cell's prepared state as it was saved (`wall_packing`).
-    pub fn load_packing(&mut self, path: &Path) -> Result<(), SimError> {
-        if self.walls.is_some() {
-            return super::wall_packing::load(self, path);
-        }
-        let mut w = Packing::load(path)?.to_world(self.params.particles.density);
-        if super::prepare::has_species_densities(&self.params) {
-            let p = &self.params.particles;
-            w.set_species_densities(|s| p.species_density(s));
-        }
-        for k in 0..w.len() {
-            let mut p = w.pos[k];
-            w.cell.wrap(&mut p);
-            w.pos[k] = p;
-        }
-        self.world = w;
-        self.pipe.invalidate_and_resort();
-        self.reset_couplings()?;
-        self.derive_timestep();
-        Ok(())
-    }
-
     /// The measurement of the current state (forces are computed first if the world changed).
     pub fn sample_now(&mut self) -> Result<Sample, SimError> {
         in_pool!(self, |pipe, world, forces, dt| pipe
@@ -540,108 +314,6 @@ impl Simulation {
     /// Steps taken in the shear phase so far.
     pub fn shear_steps(&self) -> u64 {
         self.shear_steps
-    }
-
-    /// Shear for `strain` more, calling `on_sample` every `sample_strain`.
-    pub fn run_shear(
-        &mut self,
-        strain: f64,
-        sample_strain: f64,
-        on_sample: &mut dyn FnMut(&Sample),
-    ) -> Result<ShearReport, SimError> {
-        let total = if self.walls.is_some() {
-            // The wall cell's strain is measured (the top wall's displacement over the gap).
-            self.shear_strain + strain
-        } else {
-            // Whole steps at the imposed rate from where the shear phase is now.
-            let step_strain = self.params.control.shear_rate * self.dt;
-            ((strain / step_strain).round() + self.shear_steps as f64) * step_strain
-        };
-        let plan = ShearPlan {
-            strain: total,
-            sample_strain,
-            checkpoint_strain: f64::INFINITY,
-            snapshots: 1,
-        };
-        self.shear(&plan, &mut SampleFn(on_sample))
-    }
-
-    /// Shear until the shear phase has lasted `strain` in all (counted from its start, so a
-    /// simulation restored from a checkpoint goes on where it stopped), with a sample every
-    /// `sample_strain` and a checkpoint every `checkpoint_strain` (rounded to whole samples;
-    /// none at the very end). Samples and checkpoints fall on the same steps whether or not
-    /// the run was interrupted, so a resumed run is bit-identical to an uninterrupted one.
-    pub fn continue_shear(
-        &mut self,
-        strain: f64,
-        sample_strain: f64,
-        checkpoint_strain: f64,
-        observer: &mut dyn ShearObserver,
-    ) -> Result<ShearReport, SimError> {
-        let plan = ShearPlan {
-            strain,
-            sample_strain,
-            checkpoint_strain,
-            snapshots: 1,
-        };
-        self.shear(&plan, observer)
-    }
-
-    /// The one shear loop of every cell kind: sample intervals as the cell's drive plans them
-    /// (`periodic_shear`, `wall_shear`), observer snapshots within each, a sample after each,
-    /// a checkpoint when due, and the energy bound (`blowup`) checked after every step.
-    pub fn shear(
-        &mut self,
-        plan: &ShearPlan,
-        observer: &mut dyn ShearObserver,
-    ) -> Result<ShearReport, SimError> {
-        if !(plan.strain >= 0.0 && plan.sample_strain > 0.0) {
-            return Err(SimError::BadParams(format!(
-                "run.strain must be ≥ 0 and run.sample_strain > 0 (got {}, {})",
-                plan.strain, plan.sample_strain
-            )));
-        }
-        let mut drive: Box<dyn ShearDrive> = if self.walls.is_some() {
-            Box::new(super::wall_shear::WallShearDrive::new(self, plan)?)
-        } else {
-            Box::new(super::periodic_shear::PeriodicDrive::new(self, plan)?)
-        };
-        let start = Instant::now();
-        let first = self.shear_steps;
-        self.guard = Some(drive.energy_guard(self));
-        let result = self.shear_loop(drive.as_mut(), plan.snapshots, observer);
-        self.guard = None;
-        result?;
-        Ok(ShearReport {
-            steps: self.shear_steps.saturating_sub(first),
-            wall_s: start.elapsed().as_secs_f64(),
-        })
-    }
-
-    fn shear_loop(
-        &mut self,
-        drive: &mut dyn ShearDrive,
-        snapshots: u64,
-        observer: &mut dyn ShearObserver,
-    ) -> Result<(), SimError> {
-        loop {
-            let steps = drive.next_interval(self);
-            if steps == 0 {
-                return Ok(());
-            }
-            let before = self.shear_strain;
-            let parts = snapshots.clamp(1, steps);
-            drive.begin_interval(self);
-            for k in 0..parts {
-                self.advance(steps * (k + 1) / parts - steps * k / parts, drive.control())?;
-                observer.snapshot(&self.world, &self.pipe.list);
-            }
-            let s = drive.end_interval(self, steps)?;
-            observer.sample(&s, self)?;
-            if drive.checkpoint_due(self, before) {
-                observer.checkpoint(self)?;
-            }
-        }
     }
 }
 

@@ -11,8 +11,10 @@
 //! refused with one line; one scene's packing serves every drive of the same cell.
 
 use super::checkpoint::{Checkpoint, RunClock};
+use super::error::SimError;
+use super::packing::Packing;
 use super::params::{CellKind, SimParams, WallDrive};
-use super::simulation::{SimError, Simulation};
+use super::simulation::Simulation;
 use sha2::{Digest, Sha256};
 use std::path::Path;
 
@@ -82,4 +84,37 @@ pub fn load(sim: &mut Simulation, path: &Path) -> Result<(), SimError> {
     }
     sim.restore(file.state)
         .map_err(|m| bad(format!("does not fit this scene: {m}")))
+}
+
+impl Simulation {
+    /// Save the prepared packing: the grains' positions and diameters of a periodic cell, the
+    /// whole prepared state of a wall cell (`wall_packing`).
+    pub fn save_packing(&self, path: &Path) -> Result<(), SimError> {
+        if self.walls.is_some() {
+            return save(self, path);
+        }
+        Packing::of(&self.world).save(path)
+    }
+    /// Replace the world by a saved packing: a periodic one at rest, Δt re-derived from its
+    /// diameters; a wall cell's prepared state as it was saved (`wall_packing`).
+    pub fn load_packing(&mut self, path: &Path) -> Result<(), SimError> {
+        if self.walls.is_some() {
+            return load(self, path);
+        }
+        let mut w = Packing::load(path)?.to_world(self.params.particles.density);
+        if super::insert::has_species_densities(&self.params) {
+            let p = &self.params.particles;
+            w.set_species_densities(|s| p.species_density(s));
+        }
+        for k in 0..w.len() {
+            let mut p = w.pos[k];
+            w.cell.wrap(&mut p);
+            w.pos[k] = p;
+        }
+        self.world = w;
+        self.pipe.invalidate_and_resort();
+        self.reset_couplings()?;
+        self.derive_timestep();
+        Ok(())
+    }
 }

@@ -20,16 +20,19 @@
 //! `FORCE_DRIVE_MAX_INTERVAL_INERTIAL` inertial times long (the start-up from rest).
 
 use super::blowup::EnergyGuard;
+use super::error::SimError;
 use super::params::{WallDrive, WallLoad, WallShearParams};
 use super::pipeline::Control;
-use super::prepare::{
+use super::prepare_limits::{
     PREP_CHECK_STEPS, PREP_KE_TOL, PREP_MAX_INERTIAL_TIMES, PREP_RELAX_COLLISION_TIMES,
     PREP_VOLUME_RATE,
 };
-use super::simulation::{PrepReport, Sample, ShearDrive, ShearPlan, SimError, Simulation};
-use super::walls::{WallControl, WallLayout, WallNormal, WallSums, WALL_SPEED_CAP};
+use super::sample::{PrepReport, Sample};
+use super::shear_drive::{ShearDrive, ShearPlan};
+use super::simulation::Simulation;
+use super::wall_fluctuations::fluctuations;
+use super::walls::{WallControl, WallLayout, WallNormal, WallRun, WallSums, WALL_SPEED_CAP};
 use super::world::World;
-use crate::measure::wall_fluctuations::fluctuations;
 use std::time::Instant;
 
 /// Relative tolerance on the top wall's mean normal stress that ends a loaded preparation.
@@ -214,17 +217,6 @@ fn sample_walls(
     };
     s.shear_rate = s.wall_velocity / s.gap;
     Ok(s)
-}
-
-/// The shear-phase state of a wall-shear run that is not in the world: the gap at the start
-/// of shear (the strain's unit) and the planned wall speed of the next sample interval
-/// (set from the last interval's wall velocity under a force drive). Checkpointed.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct WallRun {
-    /// Gap between the inner wall surfaces when shear started, m.
-    pub gap0: f64,
-    /// Planned top-wall speed of the next interval, m/s.
-    pub speed: f64,
 }
 
 impl Simulation {

@@ -18,13 +18,13 @@
 //! the empty band above the top wall; the top wall may rise until
 //! `MIN_HALF_CELL_MARGIN_DIAMETERS` wall diameters below Ly/2.
 
+use super::barostat::PREP_GAS_FRACTION;
 use super::cell::LeesEdwardsCell;
+use super::error::SimError;
+use super::insert::{draw_radii, has_species_densities, place_between, INSERT_SOLID_FRACTION};
 use super::loads::ParticleLoads;
 use super::params::{SimParams, WallDrive, WallShearParams};
-use super::pipeline::PREP_GAS_FRACTION;
-use super::prepare::{draw_radii, has_species_densities, place_between, INSERT_SOLID_FRACTION};
 use super::rng::Rng;
-use super::simulation::SimError;
 use super::vec3::*;
 use super::world::{WallMotion, World, BOTTOM_WALL, GRAIN, TOP_WALL};
 
@@ -327,4 +327,15 @@ impl WallSums {
         };
         [scale(self.impulse[0], inv), scale(self.impulse[1], inv)]
     }
+}
+
+/// The shear-phase state of a wall-shear run that is not in the world: the gap at the start
+/// of shear (the strain's unit) and the planned wall speed of the next sample interval
+/// (set from the last interval's wall velocity under a force drive). Checkpointed.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct WallRun {
+    /// Gap between the inner wall surfaces when shear started, m.
+    pub gap0: f64,
+    /// Planned top-wall speed of the next interval, m/s.
+    pub speed: f64,
 }

@@ -21,9 +21,9 @@
 //! Explicit like the lubrication terms (velocities of the last half step); its larger rate
 //! enters the step's explicit time-step bound (`coupling`).
 
-use super::coupling::{lightest_sphere, Coupling, LoadsMut};
-use super::vec3::{add, V3};
-use super::world::World;
+use crate::sim::coupling::{lightest_sphere, Coupling, LoadsMut};
+use crate::sim::vec3::{add, V3};
+use crate::sim::world::World;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

@@ -1,0 +1,48 @@
+//! The fluid couplings of the step — each a `coupling::Coupling` — and their registration:
+//! one line per coupling in `couplings_for`. A dry scene gets none (its step then runs
+//! exactly the dry code); a suspension gets its lubrication films and/or the one-body Stokes
+//! drag, in this order (the order their loads are summed in).
+//!
+//! What lives here: `lubrication` (the film list, Maxwell history and kernel of seed 000),
+//! `stokes_drag` (the one-body drag relative to the affine flow); next the PFV pore-pressure
+//! network and the 1-D fluid column of a bed. May import: the engine's lower parts (`vec3`,
+//! `params`, `world`, `cell`, `neighbour`, `contact`, `integrate::gather`, `coupling`,
+//! `saved_pairs`); never the step's pipeline, the cell kinds or the run.
+
+pub mod lubrication;
+pub mod stokes_drag;
+
+use crate::sim::coupling::Coupling;
+use crate::sim::params::SimParams;
+use crate::sim::world::World;
+use lubrication::{lubricated_normal, LubricationStage};
+use stokes_drag::StokesDragCoupling;
+
+/// The couplings of `params` for world `w`, fresh (no history); `margin` is the listing
+/// distance beyond a coupling's own reach (the contact list's Verlet skin), m.
+pub fn couplings_for(
+    params: &SimParams,
+    w: &World,
+    margin: f64,
+) -> Result<Vec<Box<dyn Coupling>>, String> {
+    let mut out: Vec<Box<dyn Coupling>> = Vec::new();
+    let Some(s) = &params.suspension else {
+        return Ok(out);
+    };
+    let density = params.particles.density;
+    if let Some(lubrication) = s.lubrication {
+        let r_max = w.radius.iter().cloned().fold(0.0, f64::max);
+        let law = lubricated_normal(params, lubrication)?;
+        out.push(Box::new(LubricationStage::new(
+            law,
+            s.normal_scheme,
+            r_max,
+            margin,
+            density,
+        )));
+    }
+    if let Some(drag) = s.drag {
+        out.push(Box::new(StokesDragCoupling { drag, density }));
+    }
+    Ok(out)
+}
