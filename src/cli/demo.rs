@@ -126,8 +126,7 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 }
 
 fn write(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text)
-        .map_err(|e| CliError::failed(format!("cannot write {}: {e}", path.display())))
+    rheocal::files::write_atomic(path, text.as_bytes()).map_err(CliError::failed)
 }
 
 fn plot_err(e: rheocal::plot::PlotError) -> CliError {

@@ -55,7 +55,7 @@ pub struct Args {
 /// The checkpoint file in a run's output folder.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 
-/// The git commit of the build, when the build set `RHEOCAL_GIT_COMMIT`.
+/// The git commit of the build (`build.rs`; `None` outside a git checkout).
 pub const GIT_COMMIT: Option<&str> = option_env!("RHEOCAL_GIT_COMMIT");
 
 /// Engine errors: refused parameters are bad input (exit 2), the rest a failed run (exit 1).

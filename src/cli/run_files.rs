@@ -7,18 +7,11 @@ use super::CliError;
 use rheocal::measure::Estimate;
 use rheocal::scene::Scene;
 use serde_json::{json, Map, Value};
-use std::io::Write;
 use std::path::Path;
 
 /// Write `text` to `path` atomically: a temporary file in the same folder, then rename.
 pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let tmp = path.with_extension("tmp");
-    let mut f = std::fs::File::create(&tmp)
-        .map_err(|e| CliError::failed(format!("cannot write {}: {e}", tmp.display())))?;
-    f.write_all(text.as_bytes())?;
-    f.sync_all()?;
-    std::fs::rename(&tmp, path)
-        .map_err(|e| CliError::failed(format!("cannot write {}: {e}", path.display())))
+    rheocal::files::write_atomic(path, text.as_bytes()).map_err(CliError::failed)
 }
 
 /// `name` and `name_err` of an estimate into a summary map.

@@ -11,30 +11,19 @@
 //! content, not its path, so the same packing gives the same hash from any folder.
 
 use crate::measure::FrictionDefinition;
+use crate::sim::identity::{fingerprint, hex, run_identity};
 use crate::sim::SimParams;
 use sha2::{Digest, Sha256};
 
-/// Hex digits kept of the SHA-256.
-const HASH_HEX_DIGITS: usize = 16;
-
-fn hex(bytes: &[u8]) -> String {
-    bytes.iter().map(|b| format!("{b:02x}")).collect()
-}
-
-/// The fingerprint of `params` (see the module doc for what enters it).
+/// The scene hash of `params` measured with `friction` (see the module doc).
 pub fn scene_hash(params: &SimParams, friction: FrictionDefinition) -> Result<String, String> {
-    let mut canonical = params.clone();
-    canonical.run.threads = 0;
-    canonical.run.save_packing = None;
+    let mut canonical = run_identity(params);
     if let Some(path) = &canonical.run.load_packing {
         let bytes = std::fs::read(path)
             .map_err(|e| format!("run.load_packing: cannot read {}: {e}", path.display()))?;
         canonical.run.load_packing = Some(hex(&Sha256::digest(&bytes)).into());
     }
-    let json = serde_json::to_string(&(&canonical, friction))
-        .map_err(|e| format!("cannot serialise the scene: {e}"))?;
-    let digest = hex(&Sha256::digest(json.as_bytes()));
-    Ok(digest[..HASH_HEX_DIGITS].to_string())
+    fingerprint(&(&canonical, friction)).map_err(|e| format!("the scene: {e}"))
 }
 
 #[cfg(test)]
@@ -42,7 +31,7 @@ mod tests {
     #[test]
     fn sha256_of_abc_matches_fips_180_2() {
         // FIPS 180-2 appendix B.1 test vector.
-        let d = super::hex(&<sha2::Sha256 as sha2::Digest>::digest(b"abc"));
+        let d = crate::sim::identity::hex(&<sha2::Sha256 as sha2::Digest>::digest(b"abc"));
         assert_eq!(
             d,
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"

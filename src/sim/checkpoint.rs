@@ -48,7 +48,6 @@ use bincode::Options;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// First bytes of every checkpoint file.
@@ -373,20 +372,14 @@ impl<X: Serialize + DeserializeOwned> Checkpoint<X> {
         let io = |e: std::io::Error| {
             SimError::Io(format!("cannot write checkpoint {}: {e}", path.display()))
         };
-        let tmp = path.with_extension("bin.tmp");
-        let mut f = std::fs::File::create(&tmp).map_err(io)?;
-        f.write_all(&bytes).map_err(io)?;
-        f.sync_all().map_err(io)?;
-        drop(f);
+        let tmp = crate::files::tmp_path(path);
+        crate::files::write_synced(&tmp, &bytes).map_err(io)?;
         // A damaged current checkpoint is not kept: the previous one stays the last good one.
         if std::fs::read(path).is_ok_and(|b| checked_payload(&b).is_ok()) {
             std::fs::rename(path, previous_path(path)).map_err(io)?;
         }
         std::fs::rename(&tmp, path).map_err(io)?;
-        if let Some(dir) = path.parent().and_then(|d| std::fs::File::open(d).ok()) {
-            // Makes the rename durable on Linux; folders cannot be synced everywhere.
-            let _ = dir.sync_all();
-        }
+        crate::files::sync_parent(path);
         Ok(())
     }
 

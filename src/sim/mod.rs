@@ -21,6 +21,7 @@ pub mod coupling;
 pub mod error;
 pub mod fluid;
 pub mod forces;
+pub mod identity;
 pub mod insert;
 pub mod integrate;
 pub mod loads;

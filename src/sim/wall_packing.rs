@@ -12,35 +12,16 @@
 
 use super::checkpoint::{Checkpoint, RunClock};
 use super::error::SimError;
+use super::identity::{fingerprint, preparation_identity};
 use super::packing::Packing;
-use super::params::{CellKind, SimParams, WallDrive};
+use super::params::SimParams;
 use super::simulation::Simulation;
-use sha2::{Digest, Sha256};
 use std::path::Path;
 
-/// Hex digits kept of the preparation hash (as the scene hash).
-const HASH_HEX_DIGITS: usize = 16;
-
-/// The preparation hash of `params` (see the module doc for what is left out).
+/// The preparation hash of `params` (`identity::preparation_identity`).
 pub fn preparation_hash(params: &SimParams) -> String {
-    let mut p = params.clone();
-    p.run.strain = 0.0;
-    p.run.steady_strain = None;
-    p.run.sample_strain = 0.0;
-    p.run.threads = 0;
-    p.run.load_packing = None;
-    p.run.save_packing = None;
-    p.control.shear_rate = 0.0;
-    if let CellKind::WallShear(wp) = &mut p.cell.kind {
-        wp.drive = WallDrive::Velocity(0.0);
-    }
     // Serialising plain parameters cannot fail (no maps with non-string keys).
-    let json = serde_json::to_string(&p).unwrap_or_default();
-    let digest: String = Sha256::digest(json.as_bytes())
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect();
-    digest[..HASH_HEX_DIGITS].to_string()
+    fingerprint(&preparation_identity(params)).unwrap_or_default()
 }
 
 /// Write the prepared state of a wall cell to `path` (temporary file, then rename).
@@ -53,11 +34,7 @@ pub fn save(sim: &Simulation, path: &Path) -> Result<(), SimError> {
         observer: (),
     };
     let bytes = file.encode()?;
-    let io =
-        |e: std::io::Error| SimError::Io(format!("cannot write packing {}: {e}", path.display()));
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
+    crate::files::write_atomic(path, &bytes).map_err(|e| SimError::Io(format!("packing: {e}")))
 }
 
 /// Replace the state of a fresh wall cell by the packing at `path`; a file that is no wall

@@ -14,7 +14,7 @@ use super::vtu::{write_cell, write_particles, SnapshotTime};
 use super::{contact_force_magnitudes, CELL_PVD, PARTICLES_PVD};
 use crate::sim::neighbour::PairList;
 use crate::sim::world::World;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// Bytes read from the head of a kept snapshot to find its strain (the field data comes
@@ -61,20 +61,14 @@ fn io_err(path: &Path, e: std::io::Error) -> String {
     format!("cannot write {}: {e}", path.display())
 }
 
-/// Write `path` through `path.tmp` and a rename.
+/// Write `path` atomically (`crate::files`) from what `body` writes.
 fn write_atomic(
     path: &Path,
-    body: impl FnOnce(&mut BufWriter<std::fs::File>) -> std::io::Result<()>,
+    body: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>,
 ) -> Result<(), String> {
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    let f = std::fs::File::create(&tmp).map_err(|e| io_err(&tmp, e))?;
-    let mut out = BufWriter::new(f);
-    body(&mut out).map_err(|e| io_err(&tmp, e))?;
-    let f = out.into_inner().map_err(|e| io_err(&tmp, e.into_error()))?;
-    f.sync_all().map_err(|e| io_err(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| io_err(path, e))
+    let mut bytes = Vec::new();
+    body(&mut bytes).map_err(|e| io_err(path, e))?;
+    crate::files::write_atomic(path, &bytes)
 }
 
 /// The strain a snapshot file was written at, from its `strain` field data.
