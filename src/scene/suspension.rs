@@ -8,7 +8,7 @@ use super::config::{FluidConfig, FluidDragName, LubricationConfig, TangentialLub
 use crate::sim::contact::lubrication::{
     Lubrication, TangentialLubrication, DEFAULT_CUTOFF, DEFAULT_ROUGHNESS,
 };
-use crate::sim::stokes_drag::StokesDrag;
+use crate::sim::fluid::stokes_drag::StokesDrag;
 use crate::sim::Target;
 
 /// Largest gap cut-off, in mean radii: Chèvremont's Yade law drops a lubricated pair beyond

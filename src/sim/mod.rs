@@ -1,62 +1,52 @@
-//! The DEM micro-simulator: world state, neighbour search, contact laws, integration,
-//! boundaries and measurement. `SimParams` (plain numbers) in, `Sample`s out.
+//! The DEM micro-simulator: `SimParams` (plain numbers) in, `Sample`s out. Rooms by job, each
+//! importing only the rooms before it in this list (`docs/ARCHITECTURE.md` has the map):
 //!
-//! Layout (rapier-like): `world` (the serialisable state), `pipeline` (scratch buffers and
-//! the step stages), `params` (plain parameters), `contact` (the composed laws), `neighbour`
-//! (linked cells + Verlet list + history), `forces` (pair kernel), `loads` (per-particle totals), `integrate` (velocity
-//! Verlet), `cell` (Lees–Edwards geometry), `barostat` (stress control), `timestep`,
-//! `prepare` (insertion + compression), `packing` (save/load), `rattlers` (backbone coordination), `simulation` (the API),
-//! `stokes_drag` (the optional one-body drag of a suspension),
-//! `walls` (the wall-driven shear cell's geometry and wall drive), `wall_shear` (its
-//! preparation and shear run).
+//! - `base`: vectors, rng, errors, samples, parameters and their checks and fingerprints;
+//! - `state`: the world, the cell, packings, insertion;
+//! - `neighbour`: the pair list and its linked cells, the level grids;
+//! - `contact`: the composed contact laws (normal, tangential, rolling, cohesion, mixtures);
+//! - `control`: the barostat and the wall drive;
+//! - `step`: the pipeline of one step, the contact pass, loads, integration, time step,
+//!   blow-up guard, and the `coupling::Coupling` plug;
+//! - `fluid`: the couplings (lubrication films, Stokes drag; next PFV and the fluid column);
+//! - `engine`: the `Simulation` and the interfaces of the shear loop;
+//! - `cells`: the cell kinds' drives and protocols (periodic, walls; next the bed);
+//! - `run`: the shear loop, preparation, checkpoints, packings, presets.
+//!
+//! The old flat paths (`sim::world`, `sim::pipeline`, …) stay as re-exports for code outside
+//! the engine; inside it, files name the room.
 
-pub mod barostat;
-pub mod blowup;
-pub mod body_force;
-pub mod cell;
-pub mod cell_grid;
-pub mod checkpoint;
+pub mod base;
+pub mod cells;
 pub mod contact;
-pub mod coupling;
-pub mod error;
+pub mod control;
+pub mod engine;
 pub mod fluid;
-pub mod forces;
-pub mod identity;
-pub mod insert;
-pub mod integrate;
-pub mod loads;
-/// The lubrication films' old path (`fluid::lubrication`).
-pub use fluid::lubrication as lubrication_stage;
 pub mod neighbour;
-pub mod neighbour_levels;
-pub mod packing;
-pub mod pair_batch;
-pub mod params;
-pub mod periodic_shear;
-pub mod pipeline;
-pub mod prepare;
-pub mod prepare_limits;
-pub mod presets;
-pub mod rattlers;
-pub mod rng;
-pub mod sample;
-pub mod saved_pairs;
-pub mod shear_drive;
-pub mod shear_loop;
-pub mod simulation;
-/// The Stokes drag's old path (`fluid::stokes_drag`).
-pub use fluid::stokes_drag;
-pub mod timestep;
-pub mod validate;
-pub mod vec3;
-pub mod wall_fluctuations;
-pub mod wall_packing;
-pub mod wall_shear;
-pub mod walls;
-pub mod world;
+pub mod run;
+pub mod state;
+pub mod step;
 
-pub use error::SimError;
-pub use params::*;
-pub use sample::{PrepReport, Sample, ShearReport};
-pub use shear_drive::{ShearObserver, ShearPlan};
-pub use simulation::Simulation;
+pub use base::{error, identity, params, rng, sample, validate, vec3};
+pub use cells::{periodic as periodic_shear, wall_fluctuations, wall_shear};
+pub use control::{barostat, wall_drive};
+pub use engine::{prepare_limits, shear_drive, simulation};
+pub use fluid::{lubrication as lubrication_stage, stokes_drag};
+pub use neighbour::{grid as cell_grid, levels as neighbour_levels, saved as saved_pairs};
+pub use run::{checkpoint, prepare, presets, shear_loop, wall_packing};
+pub use state::{cell, insert, packing, rattlers, wall_lattice, world};
+pub use step::{
+    blowup, body_force, coupling, forces, integrate, loads, pair_batch, pipeline, timestep,
+};
+
+/// The wall cell's geometry and drive under their old path.
+pub mod walls {
+    pub use super::control::wall_drive::*;
+    pub use super::state::wall_lattice::*;
+}
+
+pub use base::error::SimError;
+pub use base::params::*;
+pub use base::sample::{PrepReport, Sample, ShearReport};
+pub use engine::shear_drive::{ShearObserver, ShearPlan};
+pub use engine::simulation::Simulation;

@@ -15,8 +15,8 @@
 use super::cohesion_jkr::Jkr;
 use super::cohesion_sjkr::Sjkr;
 use super::{ContactLaw, ContactResponse, PairKinematics};
-use crate::sim::params::{CohesionParams, ElasticModel};
-use crate::sim::vec3::*;
+use crate::sim::base::params::{CohesionParams, ElasticModel};
+use crate::sim::base::vec3::*;
 
 /// Species a pair table can index (a bit mask per row).
 pub const MAX_SPECIES: usize = 8;
@@ -140,14 +140,14 @@ impl<L: ContactLaw, C: CohesionLaw> ContactLaw for Cohesive<L, C> {
 /// Why a cohesion setting cannot run, naming the scene key; `None` when it can.
 pub fn check(c: &CohesionParams, model: &ElasticModel) -> Option<String> {
     match c.model {
-        super::super::params::CohesionModel::Sjkr { energy_density } => {
+        crate::sim::base::params::CohesionModel::Sjkr { energy_density } => {
             if !(energy_density >= 0.0 && energy_density.is_finite()) {
                 return Some(format!(
                     "cohesion.energy_density = {energy_density} (must be ≥ 0 and finite)"
                 ));
             }
         }
-        super::super::params::CohesionModel::Jkr { work_of_adhesion } => {
+        crate::sim::base::params::CohesionModel::Jkr { work_of_adhesion } => {
             if !(work_of_adhesion >= 0.0 && work_of_adhesion.is_finite()) {
                 return Some(format!(
                     "cohesion.surface_energy = {work_of_adhesion} (must be ≥ 0 and finite)"

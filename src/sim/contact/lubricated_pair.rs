@@ -5,9 +5,9 @@
 //! the split of Σ f ⊗ l into its lubrication-normal and lubrication-shear parts (seed 000
 //! eq. 13, sheet §2).
 
-use super::super::vec3::{add, axpy, cross, dot, norm2, scale, sub, V3};
 use super::lubrication::{Lubrication, LubricationPair, LubricationResponse};
 use super::maxwell::MaxwellNormal;
+use crate::sim::base::vec3::{add, axpy, cross, dot, norm2, scale, sub, V3};
 
 /// Engine state of one pair (n from j to i, velocities peculiar, as in `forces.rs`).
 #[derive(Clone, Copy, Debug)]

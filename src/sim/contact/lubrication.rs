@@ -8,7 +8,7 @@
 //! Conventions are the engine's (`contact::PairKinematics`): n is the unit normal from j to i,
 //! velocities are "i minus j", forces are on i (j gets the opposite), so approach is vn < 0.
 
-use super::super::vec3::{axpy, cross, dot, scale, V3};
+use crate::sim::base::vec3::{axpy, cross, dot, scale, V3};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

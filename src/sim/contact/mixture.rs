@@ -20,8 +20,8 @@ use super::{
     Composed, ContactLaw, ContactResponse, CoulombSpring, HertzMindlin, LinearSpringDashpot,
     NormalLaw, PairKinematics, RollingResistance,
 };
-use crate::sim::params::{ElasticModel, PairFriction, SpeciesMaterial};
-use crate::sim::vec3::V3;
+use crate::sim::base::params::{ElasticModel, PairFriction, SpeciesMaterial};
+use crate::sim::base::vec3::V3;
 
 /// Entries of a pair table: every ordered pair of `MAX_SPECIES` species.
 pub const PAIR_SLOTS: usize = MAX_SPECIES * MAX_SPECIES;

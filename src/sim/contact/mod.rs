@@ -23,8 +23,8 @@ pub mod normal;
 pub mod rolling;
 pub mod tangential;
 
-use super::params::{CohesionModel, ContactParams, ElasticModel};
-use super::vec3::V3;
+use crate::sim::base::params::{CohesionModel, ContactParams, ElasticModel};
+use crate::sim::base::vec3::V3;
 pub use cohesion::{CohesionLaw, Cohesive, PairTable};
 pub use cohesion_jkr::Jkr;
 pub use cohesion_sjkr::Sjkr;
@@ -132,7 +132,7 @@ impl<N: NormalLaw, const ROLLING: bool> ContactLaw for Composed<N, ROLLING> {
         hist_t: &mut V3,
         hist_r: &mut V3,
     ) -> ContactResponse {
-        use super::vec3::*;
+        use crate::sim::base::vec3::*;
         let v_t = axpy(k.v_rel, -dot(k.v_rel, k.n), k.n);
         let nr = self.normal.respond(k.overlap, k.vn, k.m_eff, k.r_eff);
         let f_t = self

@@ -4,7 +4,7 @@
 //! kr = 2.25 kn μr² R*² (their eq. 20, after Iwashita & Oda 1998), and |M| ≤ μr R* Fn (eq. 21).
 //! M is rotated into the current tangent plane each step and reset on separation.
 
-use crate::sim::vec3::*;
+use crate::sim::base::vec3::*;
 
 #[derive(Clone, Copy, Debug)]
 pub struct RollingResistance {

@@ -4,7 +4,7 @@
 //! `linear_history`); each step ξ is first rotated into the current tangent plane, keeping
 //! its length. The kernel resets ξ to zero when the pair separates.
 
-use crate::sim::vec3::*;
+use crate::sim::base::vec3::*;
 
 /// Coulomb-capped tangential spring–dashpot.
 #[derive(Clone, Copy, Debug)]

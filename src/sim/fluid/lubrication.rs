@@ -20,19 +20,19 @@
 //! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
 //! lubrication forces, reduced per fixed chunk of pairs (deterministic whatever the threads).
 
+use crate::sim::base::params::{ElasticModel, NormalLubricationScheme, SimParams};
+use crate::sim::base::vec3::*;
 use crate::sim::contact::lubricated_pair::{LubricatedNormal, LubricationSums, PairState};
 use crate::sim::contact::lubrication::Lubrication;
 use crate::sim::contact::lubrication::LubricationResponse;
 use crate::sim::contact::maxwell::MaxwellNormal;
-use crate::sim::coupling::{
+use crate::sim::neighbour::saved::{state_codec, SavedPairs};
+use crate::sim::neighbour::{PairList, PairsMut};
+use crate::sim::state::world::World;
+use crate::sim::step::coupling::{
     lightest_sphere, Coupling, CouplingStress, LoadsMut, COUPLING_DT_SAFETY,
 };
-use crate::sim::integrate::gather;
-use crate::sim::neighbour::{PairList, PairsMut};
-use crate::sim::params::{ElasticModel, NormalLubricationScheme, SimParams};
-use crate::sim::saved_pairs::{state_codec, SavedPairs};
-use crate::sim::vec3::*;
-use crate::sim::world::World;
+use crate::sim::step::integrate::gather;
 use bincode::Options;
 use rayon::prelude::*;
 

@@ -12,9 +12,9 @@
 pub mod lubrication;
 pub mod stokes_drag;
 
-use crate::sim::coupling::Coupling;
-use crate::sim::params::SimParams;
-use crate::sim::world::World;
+use crate::sim::base::params::SimParams;
+use crate::sim::state::world::World;
+use crate::sim::step::coupling::Coupling;
 use lubrication::{lubricated_normal, LubricationStage};
 use stokes_drag::StokesDragCoupling;
 

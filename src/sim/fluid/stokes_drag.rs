@@ -21,9 +21,9 @@
 //! Explicit like the lubrication terms (velocities of the last half step); its larger rate
 //! enters the step's explicit time-step bound (`coupling`).
 
-use crate::sim::coupling::{lightest_sphere, Coupling, LoadsMut};
-use crate::sim::vec3::{add, V3};
-use crate::sim::world::World;
+use crate::sim::base::vec3::{add, V3};
+use crate::sim::state::world::World;
+use crate::sim::step::coupling::{lightest_sphere, Coupling, LoadsMut};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

@@ -1,0 +1,75 @@
+//! Ready-made parameter sets for tests, benchmarks and examples: dense frictional spheres in
+//! periodic shear at imposed pressure, the reference case of the issue (d = 1 mm,
+//! ρs = 2500 kg/m³, polydispersity 0.1, e = 0.5, μp = 0.5).
+
+use crate::sim::base::params::*;
+use crate::sim::control::barostat::DEFAULT_PRESSURE_GAIN;
+
+/// Mean diameter of the presets, m.
+pub const DIAMETER: f64 = 1e-3;
+/// Grain density of the presets, kg/m³.
+pub const DENSITY: f64 = 2500.0;
+
+/// Linear springs of stiffness number κ = kn/(P d) at pressure P, kt/kn = γt/γn = 0.5.
+pub fn linear_springs(kappa: f64, pressure: f64) -> ElasticModel {
+    ElasticModel::Linear {
+        kn: kappa * pressure * DIAMETER,
+        tangential_ratio: 0.5,
+        tangential_damping_ratio: 0.5,
+    }
+}
+
+/// Hertz–Mindlin glass-bead-like spheres softened to E = 50 MPa, ν = 0.24.
+pub fn hertz_mindlin() -> ElasticModel {
+    ElasticModel::HertzMindlin {
+        youngs_modulus: 5e7,
+        poisson_ratio: 0.24,
+    }
+}
+
+/// `count` spheres sheared at inertial number I = γ̇ d/√(P/ρs) under σyy = `pressure`.
+pub fn dense_shear(
+    count: usize,
+    model: ElasticModel,
+    pressure: f64,
+    inertial: f64,
+    seed: u64,
+) -> SimParams {
+    SimParams {
+        particles: ParticleParams {
+            count,
+            diameter: DIAMETER,
+            polydispersity: 0.1,
+            density: DENSITY,
+            species: Vec::new(),
+        },
+        contact: ContactParams {
+            model,
+            restitution: 0.5,
+            friction: 0.5,
+            rolling_friction: 0.0,
+            cohesion: None,
+            species: None,
+        },
+        cell: CellParams {
+            kind: CellKind::PeriodicShear,
+            aspect: [1.0, 1.0, 1.0],
+        },
+        control: ControlParams {
+            shear_rate: inertial * (pressure / DENSITY).sqrt() / DIAMETER,
+            target: Target::Pressure(pressure),
+            pressure_gain: DEFAULT_PRESSURE_GAIN,
+        },
+        run: RunParams {
+            strain: 5.0,
+            steady_strain: Some(1.0),
+            timestep_fraction: 0.05,
+            seed,
+            threads: 1,
+            sample_strain: 0.05,
+            load_packing: None,
+            save_packing: None,
+        },
+        suspension: None,
+    }
+}
