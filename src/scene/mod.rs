@@ -13,6 +13,7 @@ pub mod diagnose;
 pub mod error;
 pub mod hash;
 pub mod materials;
+pub mod packing;
 pub mod plan;
 pub mod plan_pairs;
 pub mod plan_walls;

@@ -4,6 +4,7 @@
 
 use super::checks::{check, Range};
 use super::config::{CellKindName, ContactModelName, SceneConfig, SteadyStrain};
+pub use super::packing::{expected_solid_volume, mean_cube_factor, PHI_RANDOM_CLOSE};
 use super::suspension::{self, FluidParams};
 use super::wall_shear::{self, ProfileSettings};
 use crate::measure::FrictionDefinition;
@@ -37,10 +38,6 @@ pub const DEFAULT_CHECKPOINTS_PER_RUN: f64 = 10.0;
 /// Smallest cell edge, in largest diameters: a periodic image closer than that would touch
 /// the same particle twice (minimum-image convention).
 pub const MIN_CELL_DIAMETERS: f64 = 2.0;
-/// The densest random sphere packing (random close packing, φ ≈ 0.64): the smallest cell a
-/// pressure-controlled run can reach, used for the cell-size check, and the φ above which an
-/// imposed solid fraction draws a warning (a sheared random packing cannot get there).
-pub const PHI_RANDOM_CLOSE: f64 = 0.64;
 /// No sphere packing is denser than FCC, π/(3√2) ≈ 0.7405: an imposed φ must stay below it.
 pub const PHI_FCC: f64 = 0.740_480_489_693_061;
 /// Most particles a scene may ask for: the state of 1e8 spheres alone takes ~20 GB; beyond,
@@ -78,26 +75,6 @@ pub struct Resolved {
     pub profiles: Option<ProfileSettings>,
     /// Legal but doubtful choices, one line each (printed on stderr by the CLI).
     pub warnings: Vec<String>,
-}
-
-/// ⟨d³⟩/d³ of diameters uniform in d·(1 ± p): ((1+p)⁴ − (1−p)⁴)/(8p) = 1 + p².
-pub fn mean_cube_factor(polydispersity: f64) -> f64 {
-    1.0 + polydispersity * polydispersity
-}
-
-/// Expected solid volume of the grains (one species or the mixture), m³.
-pub fn expected_solid_volume(p: &ParticleParams) -> f64 {
-    let one = |n: usize, d: f64, w: f64| {
-        n as f64 * std::f64::consts::PI / 6.0 * d.powi(3) * mean_cube_factor(w)
-    };
-    if p.species.is_empty() {
-        one(p.count, p.diameter, p.polydispersity)
-    } else {
-        p.species
-            .iter()
-            .map(|s| one(s.count, s.diameter, s.polydispersity))
-            .sum()
-    }
 }
 
 /// Edge lengths of the cell holding `p` at solid fraction `phi` with edge ratios `aspect`.

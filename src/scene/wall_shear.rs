@@ -5,7 +5,7 @@
 
 use super::checks::{check, Range};
 use super::config::{CellKindName, KernelName, SceneConfig};
-use super::validate::{expected_solid_volume, PHI_RANDOM_CLOSE};
+use super::packing::{expected_solid_volume, PHI_RANDOM_CLOSE};
 use crate::measure::cg_kernel::Kernel;
 use crate::sim::{
     CellKind, CellParams, ControlParams, ParticleParams, Target, WallDrive, WallLoad,
