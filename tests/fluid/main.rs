@@ -1,0 +1,12 @@
+//! Integration tests of the interstitial fluid: lubrication between two spheres, Stokes drag,
+//! and the suspension rheology (η_s(φ), Φ(Iv), μ(Iv) fits). One module per former test file.
+
+#[path = "../support/common.rs"]
+mod common;
+
+mod lubrication_squeeze;
+mod stokes_drag;
+mod suspension_boyer_fit;
+mod suspension_dilatancy;
+mod suspension_rheology;
+mod suspension_viscosity;
