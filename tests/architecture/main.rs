@@ -3,6 +3,7 @@
 //! `import_graph_cases` checks it on small hand-made crates, and `import_cycles` runs it on
 //! the workspace's `src/`, `laws/src/` and `calibrate/src/`.
 
+mod build_stamp;
 mod import_cycles;
 mod import_graph;
 mod import_graph_cases;

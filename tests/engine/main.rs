@@ -15,6 +15,7 @@ mod dem_collision;
 mod dem_conservation;
 mod dem_engine;
 mod dem_insertion;
+mod dem_kinetic_stress;
 mod dem_lees_edwards;
 mod dem_mu_i_curve;
 mod dem_rheology;

@@ -7,6 +7,7 @@ mod common;
 
 mod fig44_number_ratio;
 mod wall_backing;
+mod wall_energy_bound;
 mod wall_fixed_gap_lubricant;
 mod wall_packing;
 mod wall_shear;

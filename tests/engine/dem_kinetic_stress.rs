@@ -9,10 +9,10 @@
 //! The `#[ignore]`d diagnostic probes the dense frictional scene of the issue, where τ_kin < 0
 //! at I = 0.05: it recomputes ⟨v'x v'y⟩ from the world state with the alternative time and
 //! profile conventions an artefact would hide in, and asserts that they agree with `Sample`.
-//! Measured (`cargo test --release --test dem_kinetic_stress -- --ignored --nocapture`):
+//! Measured (`cargo test --release --test engine dem_kinetic_stress:: -- --ignored --nocapture`):
 //! −0.0542 ± 0.0098 Pa under all four conventions (−1.4e-4 of τ): the negative sign is the
 //! dense flow's, not the bookkeeping's.
-mod dem_support;
+use crate::dem_support;
 use dem_support::*;
 use rheocal::sim::rng::Rng;
 use rheocal::sim::*;
