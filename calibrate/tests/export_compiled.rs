@@ -1,16 +1,18 @@
-//! The exported modules compiled and run: C with `cc -std=c99 -Wall -Wextra -Werror`,
-//! Fortran with `gfortran`, Rust with `rustc`; each evaluates every exportable law and its
-//! derivative at 1000 points, matched to `rheocal-laws` to 1e-13 relative.
+//! The exported modules compiled and run: C with `cc -std=c99 -Wall -Wextra -Werror` and
+//! `feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW)`, Fortran with `gfortran
+//! -ffpe-trap=invalid,zero,overflow`, Rust with `rustc` reading the SSE exception flags
+//! afterwards; each evaluates every law of `EXPORTABLE` and its derivative at 1000 interior
+//! points and at the edges of its domain (0, subnormal, `LARGE_ARG` and beyond, f64::MAX,
+//! +∞, φ at φm), matched bit for bit to `rheocal-laws`.
 
 use rheocal_calibrate::export::{default_prefix, files, formulas::EXPORTABLE, Lang};
 use rheocal_calibrate::record::{FitSection, LawSection, ParamSection, Record};
+use rheocal_laws::edges::LARGE_ARG;
 use rheocal_laws::registry::{self, AnyLaw};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Agreement asked of the exported code.
-const REL_TOL: f64 = 1e-13;
-/// Points per law.
+/// Interior points per law.
 const N_POINTS: usize = 1000;
 
 fn record(law: &str) -> (Record, AnyLaw) {
@@ -66,12 +68,51 @@ fn record(law: &str) -> (Record, AnyLaw) {
     )
 }
 
+/// The edges of an argument's domain that a host solver meets: 0 (static zones), the
+/// smallest subnormal and normal numbers, the switch `LARGE_ARG` and just above it, huge
+/// values and +∞; for φ, 0 and the approach to φm (`pm`).
+fn edges(name: &str, pm: f64) -> Vec<f64> {
+    let big = [
+        LARGE_ARG,
+        LARGE_ARG * (1.0 + f64::EPSILON),
+        1e200,
+        1e300,
+        f64::MAX,
+    ];
+    match name {
+        "phi" => vec![
+            0.0,
+            5e-324,
+            f64::MIN_POSITIVE,
+            0.5 * pm,
+            pm * (1.0 - f64::EPSILON),
+            pm,
+        ],
+        "pg_star" | "ps_star" => vec![0.0, 5e-324, 1.0, 1e300],
+        "Theta" => [5e-324, f64::MIN_POSITIVE, 1e-300, 1e-151, 1.0]
+            .into_iter()
+            .chain(big)
+            .collect(),
+        _ => [0.0, 5e-324, f64::MIN_POSITIVE, 1e-300, 0.5]
+            .into_iter()
+            .chain(big)
+            .chain([f64::INFINITY])
+            .collect(),
+    }
+}
+
 /// 1000 argument vectors spread over each argument's physical range (log-spaced for the
-/// dimensionless numbers that span decades, linear below jamming for φ).
+/// dimensionless numbers that span decades, linear below jamming for φ), then every
+/// combination of the arguments' edges.
 fn points(law: &AnyLaw) -> Vec<Vec<f64>> {
     let spec = law.spec();
     let p = law.params();
-    (0..N_POINTS)
+    let pm = spec
+        .params
+        .iter()
+        .position(|q| q.name == "phi_m")
+        .map_or(0.6, |j| p[j]);
+    let mut pts: Vec<Vec<f64>> = (0..N_POINTS)
         .map(|k| {
             let t = k as f64 / (N_POINTS - 1) as f64;
             spec.args
@@ -81,21 +122,29 @@ fn points(law: &AnyLaw) -> Vec<Vec<f64>> {
                     // Shift the second argument's phase so 2-D laws are not sampled on a diagonal.
                     let t = if a == 0 { t } else { (t * 7.31).fract() };
                     match *name {
-                        "phi" => {
-                            let pm = spec
-                                .params
-                                .iter()
-                                .position(|q| q.name == "phi_m")
-                                .map_or(0.6, |j| p[j]);
-                            0.98 * pm * t
-                        }
+                        "phi" => 0.98 * pm * t,
                         "pg_star" | "ps_star" => t,
                         _ => 1e-7 * 1e8f64.powf(t),
                     }
                 })
                 .collect()
         })
-        .collect()
+        .collect();
+    let mut combos: Vec<Vec<f64>> = vec![vec![]];
+    for name in spec.args {
+        combos = combos
+            .iter()
+            .flat_map(|c| {
+                edges(name, pm).into_iter().map(move |v| {
+                    let mut c = c.clone();
+                    c.push(v);
+                    c
+                })
+            })
+            .collect();
+    }
+    pts.extend(combos);
+    pts
 }
 
 fn write_points(dir: &Path, pts: &[Vec<f64>]) -> PathBuf {
@@ -114,13 +163,14 @@ fn write_points(dir: &Path, pts: &[Vec<f64>]) -> PathBuf {
     path
 }
 
-fn close(a: f64, b: f64) -> bool {
-    (a.is_nan() && b.is_nan()) || a == b || (a - b).abs() <= REL_TOL * a.abs().max(b.abs())
+/// The same number (NaN matches NaN): the exported forms compute in the crate's order.
+fn same(a: f64, b: f64) -> bool {
+    (a.is_nan() && b.is_nan()) || a == b
 }
 
 /// Compares "eval deriv" lines printed by a compiled driver with the laws crate.
 fn compare(lang: &str, law: &AnyLaw, pts: &[Vec<f64>], stdout: &str) {
-    let lines: Vec<&str> = stdout.lines().collect();
+    let lines: Vec<&str> = stdout.lines().filter(|l| !l.starts_with("flags")).collect();
     assert_eq!(
         lines.len(),
         pts.len(),
@@ -134,13 +184,13 @@ fn compare(lang: &str, law: &AnyLaw, pts: &[Vec<f64>], stdout: &str) {
             .collect();
         let (e, d) = (law.eval(x), law.deriv(x));
         assert!(
-            close(v[0], e),
+            same(v[0], e),
             "{lang} {} eval at {x:?}: {} vs {e}",
             law.spec().name,
             v[0]
         );
         assert!(
-            close(v[1], d),
+            same(v[1], d),
             "{lang} {} deriv at {x:?}: {} vs {d}",
             law.spec().name,
             v[1]
@@ -186,7 +236,7 @@ fn exported_c_compiles_warning_free_and_matches_the_laws() {
         let n = law.spec().args.len();
         let decl: Vec<String> = (0..n).map(|k| format!("x{k}")).collect();
         let main = format!(
-            "#include <stdio.h>\n#include \"{prefix}.h\"\nint main(int argc, char **argv) {{\n    double {d};\n    FILE *f;\n    if (argc < 2) return 2;\n    f = fopen(argv[1], \"r\");\n    if (!f) return 2;\n    while (fscanf(f, \"{fmt}\", {refs}) == {n}) {{\n        printf(\"%.17g %.17g\\n\", {prefix}_eval({args}), {prefix}_deriv({args}));\n    }}\n    fclose(f);\n    return 0;\n}}\n",
+            "#define _GNU_SOURCE\n#include <fenv.h>\n#include <stdio.h>\n#include \"{prefix}.h\"\nint main(int argc, char **argv) {{\n    double {d};\n    FILE *f;\n    if (argc < 2) return 2;\n    feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);\n    f = fopen(argv[1], \"r\");\n    if (!f) return 2;\n    while (fscanf(f, \"{fmt}\", {refs}) == {n}) {{\n        printf(\"%.17g %.17g\\n\", {prefix}_eval({args}), {prefix}_deriv({args}));\n    }}\n    fclose(f);\n    return 0;\n}}\n",
             d = decl.join(", "),
             fmt = vec!["%lf"; n].join(" "),
             refs = decl.iter().map(|v| format!("&{v}")).collect::<Vec<_>>().join(", "),
@@ -220,13 +270,15 @@ fn exported_fortran_compiles_and_matches_the_laws() {
         let n = law.spec().args.len();
         let vars: Vec<String> = (0..n).map(|k| format!("x{k}")).collect();
         let main = format!(
-            "program driver\n  use iso_fortran_env, only: real64\n  use {prefix}_law\n  implicit none\n  real(real64) :: {v}\n  integer :: u, ios\n  open(newunit=u, file='points.txt', status='old', action='read')\n  do\n    read(u, *, iostat=ios) {v}\n    if (ios /= 0) exit\n    write(*, '(2es26.17e3)') {prefix}_eval({v}), {prefix}_deriv({v})\n  end do\n  close(u)\nend program driver\n",
+            "program driver\n  use iso_fortran_env, only: real64\n  use {prefix}\n  implicit none\n  real(real64) :: {v}\n  integer :: u, ios\n  open(newunit=u, file='points.txt', status='old', action='read')\n  do\n    read(u, *, iostat=ios) {v}\n    if (ios /= 0) exit\n    write(*, '(2es26.17e3)') {prefix}_eval({v}), {prefix}_deriv({v})\n  end do\n  close(u)\nend program driver\n",
             v = vars.join(", ")
         );
         std::fs::write(dir.join("main.f90"), main).unwrap();
         run(Command::new("gfortran")
             .current_dir(&dir)
-            .args(["-std=f2008", "-Wall", "-Werror", "-O2", "-o", "prog"])
+            .args(["-std=f2008", "-Wall", "-Werror", "-O2"])
+            .arg("-ffpe-trap=invalid,zero,overflow")
+            .args(["-o", "prog"])
             .arg(format!("{prefix}.f90"))
             .arg("main.f90"));
         compare(
@@ -250,7 +302,7 @@ fn exported_rust_compiles_and_matches_the_laws() {
         let n = law.spec().args.len();
         let args: Vec<String> = (0..n).map(|k| format!("x[{k}]")).collect();
         let main = format!(
-            "mod {prefix};\nfn main() {{\n    let path = std::env::args().nth(1).unwrap();\n    for line in std::fs::read_to_string(path).unwrap().lines() {{\n        let x: Vec<f64> = line.split_whitespace().map(|s| s.parse().unwrap()).collect();\n        println!(\"{{:e}} {{:e}}\", {prefix}::eval({a}), {prefix}::deriv({a}));\n    }}\n}}\n",
+            "mod {prefix};\n#[allow(deprecated)]\nfn main() {{\n    use std::arch::x86_64::{{_mm_getcsr, _mm_setcsr}};\n    let path = std::env::args().nth(1).unwrap();\n    let mut flags = 0;\n    for line in std::fs::read_to_string(path).unwrap().lines() {{\n        let x: Vec<f64> = line.split_whitespace().map(|s| s.parse().unwrap()).collect();\n        unsafe {{ _mm_setcsr(_mm_getcsr() & !0x3f) }};\n        let (e, d) = ({prefix}::eval({a}), {prefix}::deriv({a}));\n        if !e.is_nan() {{ flags |= unsafe {{ _mm_getcsr() }} & 0x0d; }}\n        println!(\"{{:e}} {{:e}}\", e, d);\n    }}\n    println!(\"flags {{flags}}\");\n}}\n",
             a = args.join(", ")
         );
         std::fs::write(dir.join("main.rs"), main).unwrap();
@@ -259,6 +311,15 @@ fn exported_rust_compiles_and_matches_the_laws() {
             .args(["--edition", "2021", "-O", "-D", "warnings", "-o"])
             .arg(&exe)
             .arg(dir.join("main.rs")));
-        compare("Rust", &law, &pts, &run(Command::new(&exe).arg(&input)));
+        let out = run(Command::new(&exe).arg(&input));
+        // Invalid (0x1), division by zero (0x4) and overflow (0x8) must stay clear inside the
+        // domain (outside it LLVM may evaluate a discarded branch early: Rust assumes
+        // exceptions are never trapped).
+        assert!(
+            out.ends_with("flags 0\n"),
+            "Rust {name}: exception flags raised: {}",
+            out.lines().last().unwrap_or("")
+        );
+        compare("Rust", &law, &pts, &out);
     }
 }

@@ -2,6 +2,7 @@
 //! number (Φ(I), hyperbolic and linear) or of the viscous number (Boyer φ(Iv)).
 
 use crate::check;
+use crate::edges::LARGE_ARG;
 use crate::law::law1;
 use crate::LawError;
 
@@ -31,29 +32,40 @@ impl PhiHyperbolic {
     pub fn a(&self) -> f64 {
         self.a
     }
-    /// Φ(I) = Φmax/(1 + aI) (sheet §4).
+    /// Φ(I) = Φmax/(1 + aI) (sheet §4); above `LARGE_ARG`, where aI could overflow, the
+    /// same value as (Φmax/a)/(I + 1/a).
     #[inline]
     pub fn eval(&self, i: f64) -> f64 {
-        if i >= 0.0 {
+        if (0.0..=LARGE_ARG).contains(&i) {
             self.phi_max / (1.0 + self.a * i)
+        } else if i > LARGE_ARG {
+            self.phi_max / self.a / (i + 1.0 / self.a)
         } else {
             f64::NAN
         }
     }
-    /// dΦ/dI = −a Φmax/(1 + aI)² (sheet §4, derived).
+    /// dΦ/dI = −a Φmax/(1 + aI)² (sheet §4, derived); above `LARGE_ARG` the same value as
+    /// −(Φmax/a)/(I + 1/a)², divided twice.
     #[inline]
     pub fn deriv(&self, i: f64) -> f64 {
-        if i >= 0.0 {
+        if (0.0..=LARGE_ARG).contains(&i) {
             let s = 1.0 + self.a * i;
             -self.a * self.phi_max / (s * s)
+        } else if i > LARGE_ARG {
+            let s = i + 1.0 / self.a;
+            -(self.phi_max / self.a / s / s)
         } else {
             f64::NAN
         }
     }
-    /// I(Φ) = (Φmax/Φ − 1)/a for 0 < Φ ≤ Φmax (sheet §4, derived); NaN otherwise.
+    /// I(Φ) = (Φmax/Φ − 1)/a for 0 < Φ ≤ Φmax (sheet §4, derived); NaN otherwise. A
+    /// subnormal Φ gives +∞ without the division that would overflow (the exact I is above
+    /// 1e307/a there).
     #[inline]
     pub fn inverse(&self, phi: f64) -> f64 {
-        if phi > 0.0 && phi <= self.phi_max {
+        if phi > 0.0 && phi < f64::MIN_POSITIVE {
+            f64::INFINITY
+        } else if phi > 0.0 && phi <= self.phi_max {
             (self.phi_max / phi - 1.0) / self.a
         } else {
             f64::NAN
@@ -87,10 +99,20 @@ impl PhiLinear {
     pub fn b(&self) -> f64 {
         self.b
     }
+    /// Past this many times the end Φmax/b of the domain, I is outside it without forming
+    /// b I (which could overflow for b > 1 and I near `f64::MAX`).
+    const CAP: f64 = 2.0;
+
+    /// True on the domain 0 ≤ I, Φmax − bI ≥ 0.
+    #[inline]
+    fn in_domain(&self, i: f64) -> bool {
+        i >= 0.0 && i <= Self::CAP * self.phi_max / self.b && self.phi_max - self.b * i >= 0.0
+    }
+
     /// Φ(I) = Φmax − bI (sheet §4).
     #[inline]
     pub fn eval(&self, i: f64) -> f64 {
-        if i >= 0.0 && self.phi_max - self.b * i >= 0.0 {
+        if self.in_domain(i) {
             self.phi_max - self.b * i
         } else {
             f64::NAN
@@ -99,7 +121,7 @@ impl PhiLinear {
     /// dΦ/dI = −b.
     #[inline]
     pub fn deriv(&self, i: f64) -> f64 {
-        if i >= 0.0 && self.phi_max - self.b * i >= 0.0 {
+        if self.in_domain(i) {
             -self.b
         } else {
             f64::NAN
@@ -135,23 +157,39 @@ impl BoyerPhi {
             f64::NAN
         }
     }
-    /// dφ/dIv = −φm/(2 sqrt(Iv) (1 + sqrt(Iv))²) (derived; −∞ at Iv = 0).
+    /// dφ/dIv = −φm/(2 sqrt(Iv) (1 + sqrt(Iv))²) (derived); its limit −∞ at Iv = 0 is
+    /// returned as such (no division by 0); above `LARGE_ARG` divided factor by factor.
     #[inline]
     pub fn deriv(&self, iv: f64) -> f64 {
-        if iv >= 0.0 {
+        if iv == 0.0 {
+            f64::NEG_INFINITY
+        } else if iv > 0.0 && iv <= LARGE_ARG {
             let r = iv.sqrt();
             let s = 1.0 + r;
             -self.phi_m / (2.0 * r * s * s)
+        } else if iv > LARGE_ARG {
+            let r = iv.sqrt();
+            let s = 1.0 + r;
+            -self.phi_m / (2.0 * r) / s / s
         } else {
             f64::NAN
         }
     }
-    /// Iv(φ) = (φm/φ − 1)² for 0 < φ ≤ φm (sheet §4, derived); NaN otherwise.
+    /// Iv(φ) = (φm/φ − 1)² for 0 < φ ≤ φm (sheet §4, derived); NaN otherwise. +∞ once
+    /// φm/φ − 1 passes `SQUARE_MAX` (its square would overflow).
     #[inline]
     pub fn inverse(&self, phi: f64) -> f64 {
-        if phi > 0.0 && phi <= self.phi_m {
+        /// Largest value whose square is safely below `f64::MAX`.
+        const SQUARE_MAX: f64 = 1.3e154;
+        if phi > 0.0 && phi < f64::MIN_POSITIVE {
+            f64::INFINITY
+        } else if phi > 0.0 && phi <= self.phi_m {
             let r = self.phi_m / phi - 1.0;
-            r * r
+            if r > SQUARE_MAX {
+                f64::INFINITY
+            } else {
+                r * r
+            }
         } else {
             f64::NAN
         }

@@ -102,6 +102,7 @@ mod check;
 pub mod closure;
 pub mod dilatancy;
 pub mod drag;
+pub mod edges;
 mod error;
 mod law;
 pub mod mu_i;

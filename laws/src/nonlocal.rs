@@ -4,6 +4,7 @@
 //! cooperativity length ξ(μ), for the host's ∇²g = (g − g_loc)/ξ².
 
 use crate::check;
+use crate::edges::{LARGE_ARG, SUBNORMAL_FLOOR};
 use crate::law::{law1, law2};
 use crate::mu_i::Jop;
 use crate::LawError;
@@ -26,16 +27,24 @@ pub struct KimKamrin {
     theta_c: f64,
     theta_n: f64,
     p: f64,
+    /// Derived: the I up to which θc I^θn and I^θn stay below `LARGE_ARG`.
+    i_direct_max: f64,
+    /// Derived: ln θc.
+    ln_theta_c: f64,
 }
 
 impl KimKamrin {
     /// Checked constructor: a valid Jop law, θc > 0, θn > 0, p > 0.
     pub fn new(mu_loc: Jop, theta_c: f64, theta_n: f64, p: f64) -> Result<Self, LawError> {
+        let theta_c = check::positive("theta_c", theta_c)?;
+        let theta_n = check::positive("theta_n", theta_n)?;
         Ok(KimKamrin {
             mu_loc,
-            theta_c: check::positive("theta_c", theta_c)?,
-            theta_n: check::positive("theta_n", theta_n)?,
+            theta_c,
+            theta_n,
             p: check::positive("p", p)?,
+            i_direct_max: Self::direct_max(theta_c, theta_n),
+            ln_theta_c: theta_c.ln(),
         })
     }
     /// The local μ(I) law.
@@ -51,27 +60,50 @@ impl KimKamrin {
     pub fn theta_loc(&self, i: f64) -> f64 {
         self.theta_c * i.powf(self.theta_n)
     }
+    /// The I up to which Θ_loc(I) = θc I^θn is formed directly: there both I^θn and θc I^θn
+    /// stay below `LARGE_ARG` (+∞ when every finite I qualifies).
+    pub fn direct_max(theta_c: f64, theta_n: f64) -> f64 {
+        (LARGE_ARG / theta_c.max(1.0)).powf(1.0 / theta_n)
+    }
+    /// The I up to which Θ_loc(I)/Θ is formed directly (see `scale`).
+    pub fn i_direct_max(&self) -> f64 {
+        self.i_direct_max
+    }
     #[inline]
     fn in_domain(i: f64, theta: f64) -> bool {
         i > 0.0 && i < f64::INFINITY && theta > 0.0 && theta < f64::INFINITY
+    }
+    /// (Θ_loc(I)/Θ)^p: directly while I ≤ `i_direct_max` and Θ ≥ 1/`LARGE_ARG` (the ratio
+    /// then stays below 1e300), else as exp(p (ln θc + θn ln I − ln Θ)), which cannot
+    /// overflow before the power itself does (very large I, Θ near 0).
+    #[inline]
+    pub fn scale(&self, i: f64, theta: f64) -> f64 {
+        if i <= self.i_direct_max && theta >= 1.0 / LARGE_ARG {
+            (self.theta_loc(i) / theta).powf(self.p)
+        } else {
+            (self.p * (self.ln_theta_c + self.theta_n * i.ln() - theta.ln())).exp()
+        }
     }
     /// μ_loc(I)(Θ_loc(I)/Θ)^p (sheet §8.2).
     #[inline]
     pub fn eval(&self, i: f64, theta: f64) -> f64 {
         if Self::in_domain(i, theta) {
-            self.mu_loc.eval(i) * (self.theta_loc(i) / theta).powf(self.p)
+            self.mu_loc.eval(i) * self.scale(i, theta)
         } else {
             f64::NAN
         }
     }
-    /// ∂μ/∂I = (Θ_loc/Θ)^p [μ_loc'(I) + μ_loc(I) θn p / I] (derived).
+    /// ∂μ/∂I = (Θ_loc/Θ)^p [μ_loc'(I) + μ_loc(I) θn p / I] (derived); a subnormal I gets the
+    /// slope at `SUBNORMAL_FLOOR` (finite; the exact one can overflow there).
     #[inline]
     pub fn deriv(&self, i: f64, theta: f64) -> f64 {
-        if Self::in_domain(i, theta) {
-            let scale = (self.theta_loc(i) / theta).powf(self.p);
-            scale * (self.mu_loc.deriv(i) + self.mu_loc.eval(i) * self.theta_n * self.p / i)
-        } else {
+        if !Self::in_domain(i, theta) {
             f64::NAN
+        } else if i < SUBNORMAL_FLOOR {
+            self.deriv(SUBNORMAL_FLOOR, theta)
+        } else {
+            let scale = self.scale(i, theta);
+            scale * (self.mu_loc.deriv(i) + self.mu_loc.eval(i) * self.theta_n * self.p / i)
         }
     }
     /// I(μ, Θ): μ is increasing in I at fixed Θ, so invert numerically; NaN where no I > 0

@@ -24,6 +24,9 @@ impl Syntax for C<'_> {
     fn inf(&self) -> String {
         "INFINITY".into()
     }
+    fn nan(&self) -> String {
+        "NAN".into()
+    }
     fn call(&self, f: &str, a: &str) -> String {
         let f = if f == "ln" { "log" } else { f };
         format!("{f}({a})")

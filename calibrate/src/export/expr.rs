@@ -14,6 +14,8 @@ pub enum Expr {
     /// Argument number k.
     Arg(usize),
     Inf,
+    /// A quiet NaN (no flag raised).
+    Nan,
     Add(Box<Expr>, Box<Expr>),
     Sub(Box<Expr>, Box<Expr>),
     Mul(Box<Expr>, Box<Expr>),
@@ -44,6 +46,29 @@ pub struct Cases(pub Vec<(Option<Cond>, Expr)>);
 impl Cases {
     pub fn when(mut self, c: Cond, e: Expr) -> Cases {
         self.0.push((Some(c), e));
+        self
+    }
+
+    /// These cases, each with `guard` added in front of its condition and its value mapped
+    /// by `f`.
+    pub fn guarded(&self, guard: &Cond, f: impl Fn(&Expr) -> Expr) -> Cases {
+        Cases(
+            self.0
+                .iter()
+                .map(|(c, e)| {
+                    let c = match c {
+                        Some(c) => guard.clone().and(c.clone()),
+                        None => guard.clone(),
+                    };
+                    (Some(c), f(e))
+                })
+                .collect(),
+        )
+    }
+
+    /// Appends `more` after these cases.
+    pub fn then(mut self, more: Cases) -> Cases {
+        self.0.extend(more.0);
         self
     }
 }
@@ -114,11 +139,29 @@ impl Expr {
         Cond::Finite(self)
     }
 
+    /// This expression with argument `k` replaced by `by`.
+    pub fn subst(&self, k: usize, by: &Expr) -> Expr {
+        let b = |a: &Expr| Box::new(a.subst(k, by));
+        match self {
+            Expr::Arg(j) if *j == k => by.clone(),
+            Expr::Lit(_) | Expr::Const(_) | Expr::Arg(_) | Expr::Inf | Expr::Nan => self.clone(),
+            Expr::Neg(a) => Expr::Neg(b(a)),
+            Expr::Sqrt(a) => Expr::Sqrt(b(a)),
+            Expr::Ln(a) => Expr::Ln(b(a)),
+            Expr::Exp(a) => Expr::Exp(b(a)),
+            Expr::Add(x, y) => Expr::Add(b(x), b(y)),
+            Expr::Sub(x, y) => Expr::Sub(b(x), b(y)),
+            Expr::Mul(x, y) => Expr::Mul(b(x), b(y)),
+            Expr::Div(x, y) => Expr::Div(b(x), b(y)),
+            Expr::Powf(x, y) => Expr::Powf(b(x), b(y)),
+        }
+    }
+
     /// Marks every constant this expression uses.
     pub fn mark_consts(&self, used: &mut [bool]) {
         match self {
             Expr::Const(k) => used[*k] = true,
-            Expr::Lit(_) | Expr::Arg(_) | Expr::Inf => {}
+            Expr::Lit(_) | Expr::Arg(_) | Expr::Inf | Expr::Nan => {}
             Expr::Neg(a) | Expr::Sqrt(a) | Expr::Ln(a) | Expr::Exp(a) => a.mark_consts(used),
             Expr::Add(a, b)
             | Expr::Sub(a, b)
@@ -142,6 +185,19 @@ impl Cond {
     pub fn and(self, o: Cond) -> Cond {
         Cond::And(Box::new(self), Box::new(o))
     }
+    /// This condition with argument `k` replaced by `by`.
+    pub fn subst(&self, k: usize, by: &Expr) -> Cond {
+        let e = |a: &Expr| a.subst(k, by);
+        match self {
+            Cond::Ge(a, b) => Cond::Ge(e(a), e(b)),
+            Cond::Gt(a, b) => Cond::Gt(e(a), e(b)),
+            Cond::Le(a, b) => Cond::Le(e(a), e(b)),
+            Cond::Lt(a, b) => Cond::Lt(e(a), e(b)),
+            Cond::Eq(a, b) => Cond::Eq(e(a), e(b)),
+            Cond::Finite(a) => Cond::Finite(e(a)),
+            Cond::And(a, b) => a.subst(k, by).and(b.subst(k, by)),
+        }
+    }
     pub fn mark_consts(&self, used: &mut [bool]) {
         match self {
             Cond::Ge(a, b) | Cond::Gt(a, b) | Cond::Le(a, b) | Cond::Lt(a, b) | Cond::Eq(a, b) => {
@@ -163,6 +219,7 @@ pub trait Syntax {
     fn constant(&self, k: usize) -> String;
     fn arg(&self, k: usize) -> String;
     fn inf(&self) -> String;
+    fn nan(&self) -> String;
     fn call(&self, f: &str, a: &str) -> String;
     fn powf(&self, a: &str, b: &str) -> String;
     fn finite(&self, a: &str) -> String;
@@ -177,6 +234,7 @@ pub trait Syntax {
             Expr::Const(k) => self.constant(*k),
             Expr::Arg(k) => self.arg(*k),
             Expr::Inf => self.inf(),
+            Expr::Nan => self.nan(),
             Expr::Add(a, b) => bin(a, "+", b),
             Expr::Sub(a, b) => bin(a, "-", b),
             Expr::Mul(a, b) => bin(a, "*", b),

@@ -1,4 +1,4 @@
-//! The Fortran 2008 printer: module `<prefix>_law` with the parameters as `real64`
+//! The Fortran 2008 printer: module `<prefix>` with the parameters as `real64`
 //! parameters and the elemental functions `<prefix>_eval` and `<prefix>_deriv`; lines
 //! are wrapped with `&` to stay within the 132-column free-form limit.
 
@@ -32,6 +32,9 @@ impl Syntax for Fortran<'_> {
     }
     fn inf(&self) -> String {
         "ieee_value(0.0d0, ieee_positive_inf)".into()
+    }
+    fn nan(&self) -> String {
+        "ieee_value(0.0d0, ieee_quiet_nan)".into()
     }
     fn call(&self, f: &str, a: &str) -> String {
         let f = if f == "ln" { "log" } else { f };
@@ -151,7 +154,7 @@ pub fn module(f: &LawFormula, prefix: &str, comment: &[String], used: &[bool]) -
     .filter(|n| eval.contains(n) || deriv.contains(n))
     .collect();
     out += &format!(
-        "module {prefix}_law\n  use, intrinsic :: iso_fortran_env, only: real64\n  use, intrinsic :: ieee_arithmetic, only: {}\n  implicit none\n  private\n  public :: {prefix}_eval, {prefix}_deriv\n\n",
+        "module {prefix}\n  use, intrinsic :: iso_fortran_env, only: real64\n  use, intrinsic :: ieee_arithmetic, only: {}\n  implicit none\n  private\n  public :: {prefix}_eval, {prefix}_deriv\n\n",
         ieee.join(", ")
     );
     for (k, (_, v)) in f.consts.iter().enumerate() {
@@ -167,5 +170,5 @@ pub fn module(f: &LawFormula, prefix: &str, comment: &[String], used: &[bool]) -
     out += &eval;
     out += "\n";
     out += &deriv;
-    out + &format!("\nend module {prefix}_law\n")
+    out + &format!("\nend module {prefix}\n")
 }

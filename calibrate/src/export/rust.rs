@@ -8,7 +8,8 @@ struct Rust<'a>(&'a LawFormula);
 
 impl Syntax for Rust<'_> {
     fn lit(&self, v: f64) -> String {
-        format!("{v:?}")
+        // Typed, so a method call on a literal (`2.2e-308_f64.powf(..)`) is not ambiguous.
+        format!("{v:?}_f64")
     }
     fn constant(&self, k: usize) -> String {
         self.0.consts[k].0.to_uppercase()
@@ -18,6 +19,9 @@ impl Syntax for Rust<'_> {
     }
     fn inf(&self) -> String {
         "f64::INFINITY".into()
+    }
+    fn nan(&self) -> String {
+        "f64::NAN".into()
     }
     fn call(&self, f: &str, a: &str) -> String {
         format!("{a}.{f}()")

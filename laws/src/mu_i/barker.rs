@@ -3,6 +3,7 @@
 //! (classical Jop, or Holyoake–McElwaine as in seed 001 eqs. 19–21).
 
 use crate::check;
+use crate::edges::{LARGE_ARG, SUBNORMAL_FLOOR};
 use crate::mu_i::{HolyoakeMcElwaine, Jop};
 use crate::well_posedness;
 use crate::{Law1, LawError};
@@ -122,10 +123,13 @@ impl<U: UpperBranch> BarkerGray<U> {
         self.ln_a.exp()
     }
 
-    /// μ(I): sqrt(α/ln(A/I)) for 0 ≤ I ≤ I1^N, else the upper branch (sheet §3.2).
+    /// μ(I): sqrt(α/ln(A/I)) for 0 < I ≤ I1^N, its limit 0 at I = 0 (without the ln 0
+    /// that would raise division by zero), else the upper branch (sheet §3.2).
     #[inline]
     pub fn eval(&self, i: f64) -> f64 {
-        if i >= 0.0 && i <= self.i1 {
+        if i == 0.0 {
+            0.0
+        } else if i > 0.0 && i <= self.i1 {
             (self.alpha / (self.ln_a - i.ln())).sqrt()
         } else {
             self.upper.eval(i)
@@ -133,10 +137,13 @@ impl<U: UpperBranch> BarkerGray<U> {
     }
 
     /// μ'(I): μ³/(2αI) on the low branch (sheet §3.2, derived; +∞ at I = 0), else the upper
-    /// branch's derivative. At I1^N this is the left (low-branch) slope.
+    /// branch's derivative. At I1^N this is the left (low-branch) slope. A subnormal I gets
+    /// the slope at `SUBNORMAL_FLOOR` (finite; the exact one can overflow there).
     #[inline]
     pub fn deriv(&self, i: f64) -> f64 {
-        if i > 0.0 && i <= self.i1 {
+        if i > 0.0 && i < SUBNORMAL_FLOOR {
+            self.deriv(SUBNORMAL_FLOOR)
+        } else if i > 0.0 && i <= self.i1 {
             let mu = self.eval(i);
             mu * mu * mu / (2.0 * self.alpha * i)
         } else if i == 0.0 {
@@ -146,11 +153,15 @@ impl<U: UpperBranch> BarkerGray<U> {
         }
     }
 
-    /// I(μ): A exp(−α/μ²) for 0 ≤ μ ≤ μ(I1^N), else the upper branch's inverse.
+    /// I(μ): A exp(−α/μ²) for 0 ≤ μ ≤ μ(I1^N), else the upper branch's inverse. Below
+    /// μ = 1/`LARGE_ARG` it is 0 (exp(−α/μ²) underflows long before; returning 0 avoids the
+    /// division by μ² = 0).
     #[inline]
     pub fn inverse(&self, mu: f64) -> f64 {
         let mu1 = self.upper.eval(self.i1);
-        if mu >= 0.0 && mu <= mu1 {
+        if (0.0..1.0 / LARGE_ARG).contains(&mu) {
+            0.0
+        } else if mu >= 0.0 && mu <= mu1 {
             (self.ln_a - self.alpha / (mu * mu)).exp()
         } else {
             self.upper.inverse(mu)

@@ -1,6 +1,7 @@
 //! The Holyoake & McElwaine (2012) μ(I) law, which grows like μ∞ I at large I.
 
 use crate::check;
+use crate::edges::LARGE_ARG;
 use crate::law::law1;
 use crate::LawError;
 
@@ -51,22 +52,30 @@ impl HolyoakeMcElwaine {
         self.i0
     }
 
-    /// μ(I) = (μs I0 + μd I + μ∞ I²)/(I0 + I) (sheet §2).
+    /// μ(I) = (μs I0 + μd I + μ∞ I²)/(I0 + I) (sheet §2); above `LARGE_ARG`, where μ∞ I²
+    /// could overflow, the same value as μ∞ I + (μs I0 + (μd − μ∞ I0) I)/(I0 + I).
     #[inline]
     pub fn eval(&self, i: f64) -> f64 {
-        if (0.0..f64::INFINITY).contains(&i) {
+        if (0.0..=LARGE_ARG).contains(&i) {
             (self.mu_s * self.i0 + i * (self.mu_d + self.mu_inf * i)) / (self.i0 + i)
+        } else if i > LARGE_ARG && i < f64::INFINITY {
+            self.mu_inf * i
+                + (self.mu_s * self.i0 + (self.mu_d - self.mu_inf * self.i0) * i) / (self.i0 + i)
         } else {
             f64::NAN
         }
     }
 
-    /// μ'(I) = [(μd − μs) I0 + 2 μ∞ I0 I + μ∞ I²]/(I0 + I)² (sheet §2, simplified).
+    /// μ'(I) = [(μd − μs) I0 + 2 μ∞ I0 I + μ∞ I²]/(I0 + I)² (sheet §2, simplified); above
+    /// `LARGE_ARG` the same value as μ∞ + ((μd − μs) I0 − μ∞ I0²)/(I0 + I)², divided twice.
     #[inline]
     pub fn deriv(&self, i: f64) -> f64 {
-        if (0.0..f64::INFINITY).contains(&i) {
-            let s = self.i0 + i;
+        let s = self.i0 + i;
+        if (0.0..=LARGE_ARG).contains(&i) {
             ((self.mu_d - self.mu_s) * self.i0 + self.mu_inf * i * (2.0 * self.i0 + i)) / (s * s)
+        } else if i > LARGE_ARG && i < f64::INFINITY {
+            self.mu_inf
+                + ((self.mu_d - self.mu_s) * self.i0 - self.mu_inf * self.i0 * self.i0) / s / s
         } else {
             f64::NAN
         }
@@ -88,7 +97,12 @@ impl HolyoakeMcElwaine {
         }
         let b = mu - self.mu_d;
         let c4 = 4.0 * self.mu_inf * self.i0 * (mu - self.mu_s);
-        let root = (b * b + c4).sqrt();
+        // Above LARGE_ARG, b² would overflow: factor |b| out of the root.
+        let root = if b.abs() > LARGE_ARG {
+            b.abs() * (1.0 + c4 / b / b).sqrt()
+        } else {
+            (b * b + c4).sqrt()
+        };
         // The two algebraic forms of the positive root; pick the one free of cancellation.
         if b >= 0.0 {
             (b + root) / (2.0 * self.mu_inf)

@@ -1,6 +1,7 @@
 //! The classical μ(I) law of GDR MiDi (2004) and Jop, Forterre & Pouliquen (2005, 2006).
 
 use crate::check;
+use crate::edges::LARGE_ARG;
 use crate::law::law1;
 use crate::LawError;
 
@@ -41,12 +42,15 @@ impl Jop {
         self.i0
     }
 
-    /// μ(I) = μs + (μ2 − μs) I/(I0 + I) (sheet §1): one division on the finite path; the
-    /// I → ∞ limit μ2 is returned for I = +∞.
+    /// μ(I) = μs + (μ2 − μs) I/(I0 + I) (sheet §1): one division on the finite path
+    /// (none at I = 0); above `LARGE_ARG` the ratio I/(I0 + I) is formed first so the product
+    /// cannot overflow; the I → ∞ limit μ2 is returned for I = +∞.
     #[inline]
     pub fn eval(&self, i: f64) -> f64 {
-        if (0.0..f64::INFINITY).contains(&i) {
+        if (0.0..=LARGE_ARG).contains(&i) {
             self.mu_s + (self.mu_2 - self.mu_s) * i / (self.i0 + i)
+        } else if i > LARGE_ARG && i < f64::INFINITY {
+            self.mu_s + (self.mu_2 - self.mu_s) * (i / (self.i0 + i))
         } else if i == f64::INFINITY {
             self.mu_2
         } else {
@@ -54,12 +58,15 @@ impl Jop {
         }
     }
 
-    /// μ'(I) = (μ2 − μs) I0/(I0 + I)² (sheet §1, derived).
+    /// μ'(I) = (μ2 − μs) I0/(I0 + I)² (sheet §1, derived); above `LARGE_ARG` divided by
+    /// I0 + I twice instead of by its square (which would overflow); 0 at I = +∞.
     #[inline]
     pub fn deriv(&self, i: f64) -> f64 {
-        if i >= 0.0 {
-            let s = self.i0 + i;
+        let s = self.i0 + i;
+        if (0.0..=LARGE_ARG).contains(&i) {
             (self.mu_2 - self.mu_s) * self.i0 / (s * s)
+        } else if i > LARGE_ARG {
+            (self.mu_2 - self.mu_s) * self.i0 / s / s
         } else {
             f64::NAN
         }
@@ -68,7 +75,10 @@ impl Jop {
     /// I(μ) = I0 (μ − μs)/(μ2 − μ) for μs ≤ μ ≤ μ2 (sheet §1; μ2 gives +∞); NaN otherwise.
     #[inline]
     pub fn inverse(&self, mu: f64) -> f64 {
-        if mu >= self.mu_s && mu <= self.mu_2 {
+        if mu == self.mu_2 {
+            // The limit, without the division by μ2 − μ = 0.
+            f64::INFINITY
+        } else if mu >= self.mu_s && mu < self.mu_2 {
             self.i0 * (mu - self.mu_s) / (self.mu_2 - mu)
         } else {
             f64::NAN

@@ -3,6 +3,7 @@
 
 use super::{below_jamming, jamming_ratio, on_ratio};
 use crate::check;
+use crate::edges::LARGE_ARG;
 use crate::law::law1;
 use crate::solve::invert_increasing;
 use crate::LawError;
@@ -47,10 +48,16 @@ impl BoyerMu {
     pub fn params(&self) -> [f64; 4] {
         [self.mu_1, self.mu_2, self.i0, self.phi_m]
     }
-    /// Contact part μc(Iv) = μ1 + (μ2 − μ1)/(1 + I0/Iv) (sheet §5).
+    /// Contact part μc(Iv) = μ1 + (μ2 − μ1)/(1 + I0/Iv) (sheet §5). Below
+    /// Iv = I0 · `f64::MIN_POSITIVE` (Iv = 0 included), where I0/Iv would divide by zero or
+    /// overflow, the same value as μ1 + (μ2 − μ1) Iv/(I0 + Iv) (μ1 at Iv = 0).
     #[inline]
     pub fn contact(&self, iv: f64) -> f64 {
-        self.mu_1 + (self.mu_2 - self.mu_1) / (1.0 + self.i0 / iv)
+        if iv >= self.i0 * f64::MIN_POSITIVE {
+            self.mu_1 + (self.mu_2 - self.mu_1) / (1.0 + self.i0 / iv)
+        } else {
+            self.mu_1 + (self.mu_2 - self.mu_1) * iv / (self.i0 + iv)
+        }
     }
     /// Hydrodynamic part Iv + (5/2) φm Iv^½ (sheet §5).
     #[inline]
@@ -66,12 +73,18 @@ impl BoyerMu {
             f64::NAN
         }
     }
-    /// μ'(Iv) = (μ2 − μ1) I0/(Iv + I0)² + 1 + (5/4) φm Iv^−½ (sheet §5; +∞ at Iv = 0).
+    /// μ'(Iv) = (μ2 − μ1) I0/(Iv + I0)² + 1 + (5/4) φm Iv^−½ (sheet §5); its limit +∞ at
+    /// Iv = 0 is returned as such (no division by 0); above `LARGE_ARG` the first term is
+    /// divided by Iv + I0 twice instead of by its square.
     #[inline]
     pub fn deriv(&self, iv: f64) -> f64 {
-        if (0.0..f64::INFINITY).contains(&iv) {
-            let s = iv + self.i0;
+        let s = iv + self.i0;
+        if iv == 0.0 {
+            f64::INFINITY
+        } else if iv > 0.0 && iv <= LARGE_ARG {
             (self.mu_2 - self.mu_1) * self.i0 / (s * s) + 1.0 + 1.25 * self.phi_m / iv.sqrt()
+        } else if iv > LARGE_ARG && iv < f64::INFINITY {
+            (self.mu_2 - self.mu_1) * self.i0 / s / s + 1.0 + 1.25 * self.phi_m / iv.sqrt()
         } else {
             f64::NAN
         }
