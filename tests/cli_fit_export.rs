@@ -46,6 +46,13 @@ fn params_toml_records_the_fit_and_export_bakes_it_in() {
     );
     assert_eq!(rec.fit.n_points, 30);
     assert_eq!(rec.law[0].name, "jop");
+    // The fitted data's range is kept for the exported module; this CSV has no d, rho_s.
+    let x = geomspace(1e-3, 1.0, 30);
+    assert_eq!(
+        (rec.law[0].x_min.clone(), rec.law[0].x_max.clone()),
+        (vec![x[0]], vec![x[29]])
+    );
+    assert!(rec.fit.d.is_none() && rec.fit.rho_s.is_none());
     for p in &rec.law[0].param {
         let (v, se) = param(&json, &p.name);
         // Same numbers (serde_json's default float parser may land one ulp off).
@@ -82,6 +89,11 @@ fn params_toml_records_the_fit_and_export_bakes_it_in() {
         "{source}"
     );
     assert!(source.contains(&rec.fit.data_sha256));
+    let toml_bytes = std::fs::read(&toml_path).unwrap();
+    assert!(source.contains(&format!(
+        "Calibration record: sha256 {}.",
+        sha256_hex(&toml_bytes)
+    )));
     let out = dir.join("f");
     ok(&[
         "export",
@@ -94,7 +106,45 @@ fn params_toml_records_the_fit_and_export_bakes_it_in() {
         out.to_str().unwrap(),
     ]);
     let f90 = std::fs::read_to_string(out.join("glass.f90")).unwrap();
-    assert!(f90.contains("module glass_law") && f90.contains("elemental function glass_eval(i)"));
+    assert!(
+        f90.contains("module glass\n")
+            && f90.contains("end module glass\n")
+            && f90.contains("elemental function glass_eval(i)")
+    );
+}
+
+/// `rheocal export INPUT --lang c --out DIR/o`, which must fail with exit code 2: its stderr.
+fn export_c_refused(input: &std::path::Path, dir: &std::path::Path) -> String {
+    let out = rheocal(&[
+        "export",
+        input.to_str().unwrap(),
+        "--lang",
+        "c",
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn export_given_a_csv_says_it_wants_a_params_toml() {
+    let dir = scratch("export-csv");
+    let csv = write_law_csv(
+        &dir,
+        "jop.csv",
+        "jop",
+        &JOP,
+        &[geomspace(1e-3, 1.0, 5)],
+        &[0.004; 5],
+        1,
+    );
+    let err = export_c_refused(&csv, &dir);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("error: ") && err.contains("jop.csv is not a PARAMS.toml"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -113,16 +163,7 @@ fn export_refuses_laws_it_cannot_write_and_bad_prefixes() {
         "--out",
         toml_path.to_str().unwrap(),
     ]);
-    let out = rheocal(&[
-        "export",
-        toml_path.to_str().unwrap(),
-        "--lang",
-        "c",
-        "--out",
-        dir.join("o").to_str().unwrap(),
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = export_c_refused(&toml_path, &dir);
     assert!(
         err.starts_with("error: law 'zarraga' cannot be exported yet (exportable: jop, hm,"),
         "{err}"

@@ -2,6 +2,7 @@
 //! standard error and 95 % profile interval, the data file with its SHA-256, and the
 //! fit's statistics and warnings. `rheocal export` and `--fix-from` read it back.
 
+use crate::data::Records;
 use crate::profile::Limit;
 use crate::report::{FitReport, ParamStatus};
 use serde::{Deserialize, Serialize};
@@ -13,6 +14,9 @@ use sha2::{Digest, Sha256};
 pub struct Record {
     pub fit: FitSection,
     pub law: Vec<LawSection>,
+    /// SHA-256 of the PARAMS.toml text this record was parsed from (not stored in it).
+    #[serde(skip)]
+    pub sha256: Option<String>,
 }
 
 /// Where the fit came from and how good it is.
@@ -38,6 +42,13 @@ pub struct FitSection {
     pub warnings: Vec<String>,
     pub solver: String,
     pub rheocal_version: String,
+    /// Particle diameter (m) and density (kg/m³) that define I = γ̇ d/sqrt(P/ρs) in the
+    /// data: its `d` and `rho_s` columns when it has them with one value each; absent in
+    /// records written before they were kept, or when the data does not carry them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub d: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rho_s: Option<f64>,
 }
 
 /// One law and its parameters.
@@ -49,6 +60,12 @@ pub struct LawSection {
     pub y: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sigma: Option<String>,
+    /// Smallest and largest value of each argument (`x` order) in the fitted data; empty in
+    /// records written before they were kept.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub x_min: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub x_max: Vec<f64>,
     pub param: Vec<ParamSection>,
 }
 
@@ -87,6 +104,34 @@ fn finite(v: f64) -> Option<f64> {
 impl Record {
     /// The record of `report`, fitted to the file `data` whose bytes are `data_bytes`.
     pub fn of(report: &FitReport, data: &str, data_bytes: &[u8]) -> Record {
+        let table = std::str::from_utf8(data_bytes)
+            .ok()
+            .and_then(|t| Records::parse(t, data).ok());
+        let column = |name: &str| -> Vec<f64> {
+            table
+                .as_ref()
+                .and_then(|t| t.column(name).ok())
+                .map(|c| c.into_iter().filter(|v| v.is_finite()).collect())
+                .unwrap_or_default()
+        };
+        let range = |names: &[String]| -> (Vec<f64>, Vec<f64>) {
+            let cols: Vec<Vec<f64>> = names.iter().map(|n| column(n)).collect();
+            if cols.iter().any(|c| c.is_empty()) {
+                return (vec![], vec![]);
+            }
+            cols.iter()
+                .map(|c| {
+                    let lo = c.iter().copied().fold(f64::INFINITY, f64::min);
+                    let hi = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                    (lo, hi)
+                })
+                .unzip()
+        };
+        // One value for the whole data set, or none.
+        let single = |name: &str| -> Option<f64> {
+            let c = column(name);
+            (!c.is_empty() && c.iter().all(|&v| v == c[0])).then(|| c[0])
+        };
         let law = report
             .parts
             .iter()
@@ -95,6 +140,8 @@ impl Record {
                 x: part.x.clone(),
                 y: part.y.clone(),
                 sigma: part.sigma.clone(),
+                x_min: range(&part.x).0,
+                x_max: range(&part.x).1,
                 param: report
                     .params
                     .iter()
@@ -140,8 +187,11 @@ impl Record {
                 warnings: report.warnings.clone(),
                 solver: report.solver.clone(),
                 rheocal_version: env!("CARGO_PKG_VERSION").into(),
+                d: single("d"),
+                rho_s: single("rho_s"),
             },
             law,
+            sha256: None,
         }
     }
 
@@ -151,9 +201,17 @@ impl Record {
         format!("# rheocal calibration record: written by `rheocal fit`, read by `rheocal export`.\n{body}")
     }
 
-    /// Parses PARAMS.toml text; `source` names it in errors.
+    /// Parses PARAMS.toml text; `source` names it in errors, which give the line and the
+    /// key. Text that is not a calibration record at all (a CSV, a scene) is refused as such.
     pub fn parse(text: &str, source: &str) -> Result<Record, String> {
-        let r: Record = toml::from_str(text).map_err(|e| format!("{source}: {}", e.message()))?;
+        let not_a_record = || {
+            format!("{source} is not a PARAMS.toml (the calibration record `rheocal fit --out` writes, with [fit] and [[law]] tables)")
+        };
+        match toml::from_str::<toml::Table>(text) {
+            Ok(t) if t.contains_key("fit") || t.contains_key("law") => {}
+            _ => return Err(not_a_record()),
+        }
+        let r: Record = toml::from_str(text).map_err(|e| located(text, source, &e))?;
         for l in &r.law {
             for p in &l.param {
                 if ParamStatus::parse(&p.status).is_none() {
@@ -167,7 +225,28 @@ impl Record {
         if r.law.is_empty() {
             return Err(format!("{source}: no [[law]] table"));
         }
-        Ok(r)
+        Ok(Record {
+            sha256: Some(sha256_hex(text.as_bytes())),
+            ..r
+        })
+    }
+}
+
+/// A TOML error as "SOURCE: line N, key K: message" (the key when the error points into a
+/// `key = value` line), on one line.
+fn located(text: &str, source: &str, e: &toml::de::Error) -> String {
+    let msg = e.message().replace('\n', " ");
+    let Some(span) = e.span() else {
+        return format!("{source}: {msg}");
+    };
+    let start = span.start.min(text.len());
+    let line_no = text[..start].matches('\n').count() + 1;
+    let line = text.lines().nth(line_no - 1).unwrap_or("");
+    match line.split_once('=') {
+        Some((key, _)) if !line.trim_start().starts_with('[') => {
+            format!("{source}: line {line_no}, key {}: {msg}", key.trim())
+        }
+        _ => format!("{source}: line {line_no} ({}): {msg}", line.trim()),
     }
 }
 
@@ -199,6 +278,42 @@ impl LawSection {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    const GOOD: &str = "[fit]\nlaw = \"jop\"\ndata = \"d.csv\"\ndata_sha256 = \"0\"\nn_points = 3\nsigma = \"none\"\nloss = \"l2\"\nloss_scale = 1.0\nchi2 = 0.0\ndof = 0\nchi2_dof = 0.0\naic = 0.0\nbic = 0.0\nr2 = 1.0\nidentifiable = true\nwarnings = []\nsolver = \"lm\"\nrheocal_version = \"0\"\n\n[[law]]\nname = \"jop\"\nx = [\"I\"]\ny = \"mu\"\n\n[[law.param]]\nname = \"mu_s\"\nvalue = 0.38\nstatus = \"free\"\n";
+
+    #[test]
+    fn an_old_record_without_the_embedding_fields_still_reads() {
+        let r = Record::parse(GOOD, "P.toml").unwrap();
+        assert_eq!(r.law[0].param[0].value, 0.38);
+        assert!(r.law[0].x_min.is_empty() && r.fit.d.is_none() && r.fit.rho_s.is_none());
+        assert_eq!(
+            r.sha256.as_deref(),
+            Some(sha256_hex(GOOD.as_bytes()).as_str())
+        );
+    }
+
+    #[test]
+    fn errors_give_the_line_and_the_key() {
+        let bad = GOOD.replace("value = 0.38", "value = \"high\"");
+        let e = Record::parse(&bad, "P.toml").unwrap_err();
+        assert!(
+            e.starts_with("P.toml: line 27, key value: invalid type"),
+            "{e}"
+        );
+        assert!(!e.contains('\n'));
+        let bad = GOOD.replace("n_points = 3\n", "");
+        let e = Record::parse(&bad, "P.toml").unwrap_err();
+        assert!(e.contains("missing field `n_points`"), "{e}");
+        assert!(e.starts_with("P.toml: line 1 ([fit])"), "{e}");
+    }
+
+    #[test]
+    fn a_csv_is_refused_as_not_a_record() {
+        for text in ["I,mu\n0.1,0.4\n", "[scene]\nseed = 1\n", ""] {
+            let e = Record::parse(text, "data.csv").unwrap_err();
+            assert!(e.starts_with("data.csv is not a PARAMS.toml"), "{e}");
+        }
+    }
 
     #[test]
     fn sha256_of_a_known_string() {

@@ -5,7 +5,9 @@
 //! points and at the edges of its domain (0, subnormal, `LARGE_ARG` and beyond, f64::MAX,
 //! +∞, φ at φm), matched bit for bit to `rheocal-laws`.
 
-use rheocal_calibrate::export::{default_prefix, files, formulas::EXPORTABLE, Lang};
+use rheocal_calibrate::export::{
+    default_prefix, files, formulas::EXPORTABLE, well_posed_ranges, Lang, WELL_POSED_SCAN,
+};
 use rheocal_calibrate::record::{FitSection, LawSection, ParamSection, Record};
 use rheocal_laws::edges::LARGE_ARG;
 use rheocal_laws::registry::{self, AnyLaw};
@@ -51,18 +53,23 @@ fn record(law: &str) -> (Record, AnyLaw) {
         warnings: vec![],
         solver: "none".into(),
         rheocal_version: "test".into(),
+        d: Some(1e-3),
+        rho_s: Some(2500.0),
     };
     let sec = LawSection {
         name: law.into(),
         x: spec.args.iter().map(|s| s.to_string()).collect(),
         y: spec.output.into(),
         sigma: None,
+        x_min: spec.args.iter().map(|_| 1e-3).collect(),
+        x_max: spec.args.iter().map(|_| 0.5).collect(),
         param,
     };
     (
         Record {
             fit,
             law: vec![sec],
+            sha256: Some("ab".repeat(32)),
         },
         built,
     )
@@ -302,7 +309,7 @@ fn exported_rust_compiles_and_matches_the_laws() {
         let n = law.spec().args.len();
         let args: Vec<String> = (0..n).map(|k| format!("x[{k}]")).collect();
         let main = format!(
-            "mod {prefix};\n#[allow(deprecated)]\nfn main() {{\n    use std::arch::x86_64::{{_mm_getcsr, _mm_setcsr}};\n    let path = std::env::args().nth(1).unwrap();\n    let mut flags = 0;\n    for line in std::fs::read_to_string(path).unwrap().lines() {{\n        let x: Vec<f64> = line.split_whitespace().map(|s| s.parse().unwrap()).collect();\n        unsafe {{ _mm_setcsr(_mm_getcsr() & !0x3f) }};\n        let (e, d) = ({prefix}::eval({a}), {prefix}::deriv({a}));\n        if !e.is_nan() {{ flags |= unsafe {{ _mm_getcsr() }} & 0x0d; }}\n        println!(\"{{:e}} {{:e}}\", e, d);\n    }}\n    println!(\"flags {{flags}}\");\n}}\n",
+            "#[allow(dead_code)]\nmod {prefix};\n#[allow(deprecated)]\nfn main() {{\n    use std::arch::x86_64::{{_mm_getcsr, _mm_setcsr}};\n    let path = std::env::args().nth(1).unwrap();\n    let mut flags = 0;\n    for line in std::fs::read_to_string(path).unwrap().lines() {{\n        let x: Vec<f64> = line.split_whitespace().map(|s| s.parse().unwrap()).collect();\n        unsafe {{ _mm_setcsr(_mm_getcsr() & !0x3f) }};\n        let (e, d) = ({prefix}::eval({a}), {prefix}::deriv({a}));\n        if !e.is_nan() {{ flags |= unsafe {{ _mm_getcsr() }} & 0x0d; }}\n        println!(\"{{:e}} {{:e}}\", e, d);\n    }}\n    println!(\"flags {{flags}}\");\n}}\n",
             a = args.join(", ")
         );
         std::fs::write(dir.join("main.rs"), main).unwrap();
@@ -322,4 +329,41 @@ fn exported_rust_compiles_and_matches_the_laws() {
         );
         compare("Rust", &law, &pts, &out);
     }
+}
+
+#[test]
+fn modules_carry_the_data_range_d_rho_s_well_posed_range_and_record_hash() {
+    let (rec, law) = record("jop");
+    let files = files(&rec, &rec.law[0], Lang::C, "jop").unwrap();
+    let (header, source) = (&files[0].1, &files[1].1);
+    assert!(
+        header.contains("#define JOP_I_FIT_MIN 0.001\n")
+            && header.contains("#define JOP_I_FIT_MAX 0.5\n"),
+        "{header}"
+    );
+    assert!(header.contains("with d = 0.001 m, rho_s = 2500.0 kg/m^3"));
+    assert!(source.contains(&format!("sha256 {}", "ab".repeat(32))));
+    // The well-posed window is the gap between the two ill-posed ranges of the crate's scan.
+    let ill = rheocal_laws::well_posedness::ill_posed_ranges(
+        &rheocal_laws::mu_i::Jop::new(law.params()[0], law.params()[1], law.params()[2]).unwrap(),
+        WELL_POSED_SCAN.0,
+        WELL_POSED_SCAN.1,
+    );
+    let w = well_posed_ranges(&law).unwrap();
+    assert_eq!(w, vec![(ill[0].1, ill[1].0)]);
+    assert!(header.contains(&format!("#define JOP_WELL_POSED_I_MIN {:?}\n", w[0].0)));
+    // Laws the criterion is not for say so; a record without the range says that too.
+    let (mut rec, _) = record("boyer-phi");
+    rec.law[0].x_min.clear();
+    rec.fit.d = None;
+    let text = &files_of(&rec, Lang::Fortran)[0].1;
+    assert!(text.contains("! The range of the fitted data is not in this record"));
+    assert!(text.contains(
+        "! d and rho_s behind I = gamma_dot d / sqrt(P/rho_s): not in the source records"
+    ));
+    assert!(text.contains("criterion is for incompressible mu(I) laws; none here."));
+}
+
+fn files_of(rec: &Record, lang: Lang) -> Vec<(String, String)> {
+    files(rec, &rec.law[0], lang, &default_prefix(&rec.law[0].name)).unwrap()
 }

@@ -10,12 +10,12 @@ use super::CliError;
 use rheocal::plot::{curve_plot, residual_plot, timeseries_plot, Band, Curve, Points};
 use rheocal_calibrate::compare::{compare, table, Ranked};
 use rheocal_calibrate::data::Records;
-use rheocal_calibrate::export::{export, Lang};
+use rheocal_calibrate::export::{export, Lang, OneArg};
 use rheocal_calibrate::lawfit::{fit_law, LawRequest, Settings};
 use rheocal_calibrate::record::Record;
 use rheocal_calibrate::report::FitReport;
 use rheocal_laws::well_posedness::ill_posed_ranges;
-use rheocal_laws::{AnyLaw, Law1};
+use rheocal_laws::AnyLaw;
 use std::path::{Path, PathBuf};
 
 /// The job's sweep, an ordinary sweep file.
@@ -94,18 +94,6 @@ fn quick_sweep(text: &str) -> Result<String, CliError> {
         toml::Value::Array(levels),
     );
     Ok(toml::to_string(&doc).map_err(|e| CliError::failed(format!("quick sweep: {e}")))?)
-}
-
-/// A registry law of one argument seen as a `Law1` (for the well-posedness scan).
-struct OneArg<'a>(&'a AnyLaw);
-
-impl Law1 for OneArg<'_> {
-    fn eval(&self, x: f64) -> f64 {
-        self.0.eval(&[x])
-    }
-    fn deriv(&self, x: f64) -> f64 {
-        self.0.deriv(&[x])
-    }
 }
 
 fn law_of(report: &FitReport, name: &str) -> Result<AnyLaw, CliError> {

@@ -78,9 +78,20 @@ pub fn module(f: &LawFormula, prefix: &str, comment: &[String], used: &[bool]) -
         doc += &format!(" * {line}\n").replace(" * \n", " *\n");
     }
     doc += " */\n";
+    let mut defs = String::new();
+    for (name, v, doc) in &f.public {
+        defs += &format!(
+            "/* {doc} */\n#define {}_{} {v:?}\n",
+            prefix.to_uppercase(),
+            name.to_uppercase()
+        );
+    }
+    if !defs.is_empty() {
+        defs.push('\n');
+    }
     let guard = format!("{}_H", prefix.to_uppercase());
     let header = format!(
-        "{doc}#ifndef {guard}\n#define {guard}\n\n#ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n/* The law at ({args}); NaN outside its domain. */\n{};\n/* Derivative with respect to {first}; NaN outside the domain. */\n{};\n\n#ifdef __cplusplus\n}}\n#endif\n\n#endif\n",
+        "{doc}#ifndef {guard}\n#define {guard}\n\n#ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n/* The law at ({args}); NaN outside its domain. */\n{};\n/* Derivative with respect to {first}; NaN outside the domain. */\n{};\n\n{defs}#ifdef __cplusplus\n}}\n#endif\n\n#endif\n",
         signature(f, prefix, "eval"),
         signature(f, prefix, "deriv"),
         args = f.args.join(", "),

@@ -19,6 +19,8 @@ pub struct LawFormula {
     pub args: Vec<String>,
     pub eval: Cases,
     pub deriv: Cases,
+    /// (name, value, doc): public constants for the embedder (data range, well-posed range).
+    pub public: Vec<(String, f64, String)>,
 }
 
 /// Laws that `export` can write — the one list: `formula` writes exactly these (a unit
@@ -54,6 +56,7 @@ impl LawFormula {
             args: spec.args.iter().map(|a| a.to_lowercase()).collect(),
             eval: Cases::default(),
             deriv: Cases::default(),
+            public: Vec::new(),
         }
     }
 

@@ -166,6 +166,13 @@ pub fn module(f: &LawFormula, prefix: &str, comment: &[String], used: &[bool]) -
             );
         }
     }
+    for (name, v, doc) in &f.public {
+        out += &format!(
+            "  ! {doc}\n  real(real64), parameter, public :: {prefix}_{} = {}\n",
+            name.to_lowercase(),
+            real(*v)
+        );
+    }
     out += "\ncontains\n\n";
     out += &eval;
     out += "\n";

@@ -13,6 +13,8 @@ pub mod rust;
 use crate::record::{LawSection, Record};
 use crate::verdict::short;
 use rheocal_laws::registry::{self, AnyLaw};
+use rheocal_laws::well_posedness::ill_posed_ranges;
+use rheocal_laws::Law1;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
@@ -47,6 +49,106 @@ fn valid_prefix(p: &str) -> bool {
     ch.next().is_some_and(|c| c.is_ascii_alphabetic())
         && ch.all(|c| c.is_ascii_alphanumeric() || c == '_')
         && p.len() <= 40
+}
+
+/// Where the Barker et al. (2015) criterion is scanned for a μ(I) law's well-posed range.
+pub const WELL_POSED_SCAN: (f64, f64) = (1e-9, 1e3);
+
+/// A one-argument law of the registry as a `Law1` (for the well-posedness scan).
+pub struct OneArg<'a>(pub &'a AnyLaw);
+
+impl Law1 for OneArg<'_> {
+    fn eval(&self, x: f64) -> f64 {
+        self.0.eval(&[x])
+    }
+    fn deriv(&self, x: f64) -> f64 {
+        self.0.deriv(&[x])
+    }
+}
+
+/// The well-posed intervals of I inside `WELL_POSED_SCAN` (the complement of the ill-posed
+/// ranges), for the incompressible μ(I) laws; None for other laws.
+pub fn well_posed_ranges(law: &AnyLaw) -> Option<Vec<(f64, f64)>> {
+    let spec = law.spec();
+    if spec.family != "mu_i" || spec.args.len() != 1 {
+        return None;
+    }
+    let (lo, hi) = WELL_POSED_SCAN;
+    let mut well = Vec::new();
+    let mut start = lo;
+    for (a, b) in ill_posed_ranges(&OneArg(law), lo, hi) {
+        if a > start {
+            well.push((start, a));
+        }
+        start = b;
+    }
+    if start < hi {
+        well.push((start, hi));
+    }
+    Some(well)
+}
+
+/// The constants and comment lines an embedder needs: the fitted data's range (and what
+/// the module does outside it), the d and ρs behind I, the well-posed range, the record's
+/// hash.
+fn embedding(
+    rec: &Record,
+    law: &LawSection,
+    built: &AnyLaw,
+    f: &mut formulas::LawFormula,
+) -> Vec<String> {
+    let mut c = vec![String::new()];
+    if law.x_min.len() == f.args.len() && law.x_max.len() == f.args.len() {
+        for (k, a) in f.args.iter().enumerate() {
+            let (lo, hi) = (law.x_min[k], law.x_max[k]);
+            c.push(format!(
+                "Fitted on {a} in [{lo:?}, {hi:?}] (constants {0}_FIT_MIN, {0}_FIT_MAX).",
+                a.to_uppercase()
+            ));
+            f.public.push((
+                format!("{a}_fit_min"),
+                lo,
+                format!("Smallest {a} of the fitted data."),
+            ));
+            f.public.push((
+                format!("{a}_fit_max"),
+                hi,
+                format!("Largest {a} of the fitted data."),
+            ));
+        }
+        c.push(
+            "Outside that range the law is evaluated as written (extrapolated, not clamped):"
+                .into(),
+        );
+        c.push("clamp the arguments to it in the host if extrapolation is not wanted.".into());
+    } else {
+        c.push(
+            "The range of the fitted data is not in this record (written before it was kept)."
+                .into(),
+        );
+    }
+    match (rec.fit.d, rec.fit.rho_s) {
+        (Some(d), Some(r)) => c.push(format!("I = gamma_dot d / sqrt(P/rho_s) with d = {d:?} m, rho_s = {r:?} kg/m^3 (from the data).")),
+        _ => c.push("d and rho_s behind I = gamma_dot d / sqrt(P/rho_s): not in the source records (no d, rho_s columns).".into()),
+    }
+    match well_posed_ranges(built) {
+        Some(w) if w.is_empty() => c.push(format!("Ill-posed (Barker et al. 2015 criterion) for all I in [{:?}, {:?}].", WELL_POSED_SCAN.0, WELL_POSED_SCAN.1)),
+        Some(w) => {
+            let list: Vec<String> = w.iter().map(|(a, b)| format!("[{}, {}]", short(*a), short(*b))).collect();
+            c.push(format!("Well-posed (Barker et al. 2015 criterion) for I in {} (scanned over [{:?}, {:?}]).", list.join(" and "), WELL_POSED_SCAN.0, WELL_POSED_SCAN.1));
+            if let [(a, b)] = w[..] {
+                c.push("  (constants WELL_POSED_I_MIN, WELL_POSED_I_MAX)".into());
+                f.public.push(("well_posed_i_min".into(), a, "Lower end of the well-posed range of I (Barker et al. 2015).".into()));
+                f.public.push(("well_posed_i_max".into(), b, "Upper end of the well-posed range of I (Barker et al. 2015).".into()));
+            }
+        }
+        None => c.push("Well-posedness: the Barker et al. 2015 criterion is for incompressible mu(I) laws; none here.".into()),
+    }
+    match &rec.sha256 {
+        Some(h) => c.push(format!("Calibration record: sha256 {h}.")),
+        None => c.push("Calibration record: built in memory, no file hash.".into()),
+    }
+    c
 }
 
 /// The comment block of a module: law, parameters ± errors, provenance.
@@ -127,7 +229,7 @@ pub fn files(
         .ok_or_else(|| format!("law '{}' is not in this rheocal's registry", law.name))?;
     let values = law.values_in_spec_order(spec)?;
     let built = AnyLaw::build(&law.name, &values).map_err(|e| format!("law {}: {e}", law.name))?;
-    let f = formulas::formula(&built)?;
+    let mut f = formulas::formula(&built)?;
     let mut used = vec![false; f.consts.len()];
     for (c, e) in f.eval.0.iter().chain(&f.deriv.0) {
         if let Some(c) = c {
@@ -135,7 +237,8 @@ pub fn files(
         }
         e.mark_consts(&mut used);
     }
-    let text = comment(rec, law, spec, lang);
+    let mut text = comment(rec, law, spec, lang);
+    text.extend(embedding(rec, law, &built, &mut f));
     Ok(match lang {
         Lang::Rust => vec![(format!("{prefix}.rs"), rust::module(&f, &text, &used))],
         Lang::C => {

@@ -68,6 +68,12 @@ pub fn module(f: &LawFormula, comment: &[String], used: &[bool]) -> String {
             out += &format!("pub const {}: f64 = {v:?};\n", name.to_uppercase());
         }
     }
+    for (name, v, doc) in &f.public {
+        out += &format!(
+            "/// {doc}\npub const {}: f64 = {v:?};\n",
+            name.to_uppercase()
+        );
+    }
     let args: Vec<String> = f.args.iter().map(|a| format!("{a}: f64")).collect();
     out += &format!(
         "\n/// The law at ({}); NaN outside its domain.\n#[inline]\npub fn eval({}) -> f64 {{\n{}}}\n",
