@@ -9,6 +9,7 @@ mod native;
 
 mod capi_c;
 mod capi_fortran;
+mod edges;
 mod fuzz_laws;
 mod registry;
 mod sheet_drag_nonlocal;
