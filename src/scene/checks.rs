@@ -133,3 +133,9 @@ mod tests {
         assert!(check("x", 1.0, Range::closed_open(0.0, 1.0)).is_err());
     }
 }
+
+/// Poisson ratio range the Hertz–Mindlin law accepts: (−1, 0.5), open at both ends. ν = 0.5
+/// is an incompressible solid, the limit of the compressible elastic bodies the Hertz and
+/// Mindlin contact solutions assume, and the engine refuses it (`sim::validate`); the scene
+/// check refuses it first, so that the message names the file and the key.
+pub const POISSON_RANGE: Range = Range::open(-1.0, 0.5);

@@ -5,9 +5,9 @@
 //! particles' species, last, keeps the `[contact]` material). `None` when no species or pair
 //! sets any of them: the single-material law then runs, with no pair-table lookup.
 
+use super::checks::POISSON_RANGE;
 use super::checks::{check, Range};
 use super::species::{pair_indices, PairConfig, SpeciesConfig};
-use super::validate::POISSON_RANGE;
 use crate::sim::{
     CohesionModel, ContactParams, ElasticModel, PairFriction, SpeciesContacts, SpeciesMaterial,
 };

@@ -2,6 +2,7 @@
 //! defaults, the either/or keys resolved (`inertial_number` → `shear_rate`,
 //! `stiffness_ratio` → `kn`), and physically inconsistent scenes refused before any step.
 
+use super::checks::POISSON_RANGE;
 use super::checks::{check, Range};
 use super::config::{CellKindName, ContactModelName, SceneConfig, SteadyStrain};
 pub use super::packing::{expected_solid_volume, mean_cube_factor, PHI_RANDOM_CLOSE};
@@ -43,11 +44,6 @@ pub const PHI_FCC: f64 = 0.740_480_489_693_061;
 /// Most particles a scene may ask for: the state of 1e8 spheres alone takes ~20 GB; beyond,
 /// the run would die of memory exhaustion instead of a clear message.
 pub const MAX_PARTICLES: usize = 100_000_000;
-/// Poisson ratio range the Hertz–Mindlin law accepts: (−1, 0.5), open at both ends. ν = 0.5
-/// is an incompressible solid, the limit of the compressible elastic bodies the Hertz and
-/// Mindlin contact solutions assume, and the engine refuses it (`sim::prepare`); the scene
-/// check refuses it first, so that the message names the file and the key.
-pub const POISSON_RANGE: Range = Range::open(-1.0, 0.5);
 /// Above this inertial number the flow is a dilute granular gas, outside μ(I): warn.
 pub const WARN_INERTIAL_NUMBER: f64 = 0.5;
 

@@ -16,11 +16,9 @@ pub mod series;
 pub mod vtu;
 
 pub use contact_force::contact_force_magnitudes;
+pub use pvd::{CELL_PVD, PARTICLES_PVD};
 pub use series::SnapshotSeries;
 pub use vtu::SnapshotTime;
 
 /// Folder of the snapshots inside a run's output folder.
 pub const SNAPSHOT_DIR: &str = "snapshots";
-/// The collections ParaView opens.
-pub const PARTICLES_PVD: &str = "particles.pvd";
-pub const CELL_PVD: &str = "cell.pvd";

@@ -1,6 +1,10 @@
 //! The ParaView collection (`.pvd`) of a snapshot series: one `DataSet` per file with its
 //! shear strain as the `timestep` (ParaView's animation time), in increasing order.
 
+/// The collections ParaView opens.
+pub const PARTICLES_PVD: &str = "particles.pvd";
+pub const CELL_PVD: &str = "cell.pvd";
+
 /// One file of a collection and the shear strain it was written at.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PvdEntry {

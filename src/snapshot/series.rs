@@ -9,9 +9,9 @@
 //! before s — their strains read back from the files — and removes later ones, which it
 //! writes again on the same samples (a resumed run is bit-identical to an uninterrupted one).
 
-use super::pvd::{collection, PvdEntry};
+use super::contact_force::contact_force_magnitudes;
+use super::pvd::{collection, PvdEntry, CELL_PVD, PARTICLES_PVD};
 use super::vtu::{write_cell, write_particles, SnapshotTime};
-use super::{contact_force_magnitudes, CELL_PVD, PARTICLES_PVD};
 use crate::sim::neighbour::PairList;
 use crate::sim::world::World;
 use std::io::Write;

@@ -14,7 +14,7 @@
 
 use super::cohesion_jkr::Jkr;
 use super::cohesion_sjkr::Sjkr;
-use super::{ContactLaw, ContactResponse, PairKinematics};
+use super::pair::{ContactLaw, ContactResponse, PairKinematics};
 use crate::sim::base::params::{CohesionParams, ElasticModel};
 use crate::sim::base::vec3::*;
 

@@ -220,4 +220,61 @@ mod tests {
         let n = s.kinematics().n;
         assert!(dot(r.shear, n).abs() < 1e-12 * norm2(r.shear).sqrt());
     }
+
+    /// Explicit tangential lubrication on a pair held at the roughness gap, both spheres free
+    /// to translate and spin (forward Euler on v and ω, objective velocity at the mid-gap
+    /// point): the relative sliding decays just below `explicit_limits().tangential` and
+    /// grows just above it.
+    #[test]
+    fn tangential_explicit_limit_separates_decay_from_growth() {
+        let mut l = Lubrication::new(
+            2.0,
+            TangentialLubrication::FrankelAcrivos,
+            true,
+            true,
+            1e-3,
+            1.5,
+        )
+        .unwrap();
+        l.rolling = false;
+        l.twisting = false;
+        let (r_i, r_j) = (R, 1.4 * R);
+        let mass = |r: f64| 2500.0 * 4.0 / 3.0 * PI * r * r * r;
+        let (m_i, m_j) = (mass(r_i), mass(r_j));
+        let limit = l.explicit_limits(r_i, r_j, m_i, m_j).tangential;
+        let h = l.roughness * 0.5 * (r_i + r_j);
+        let slip_after = |dt: f64| {
+            let mut s = PairState {
+                l: [0.0, r_i + r_j + h, 0.0],
+                r_i,
+                r_j,
+                v_i: [1e-3, 0.0, 0.0],
+                v_j: [0.0; 3],
+                w_i: [0.0; 3],
+                w_j: [0.0; 3],
+                shear_rate: 0.0,
+            };
+            for _ in 0..400 {
+                let r = l.respond(&s.kinematics(), None);
+                let f = axpy(r.normal, 1.0, r.shear);
+                s.v_i = axpy(s.v_i, dt / m_i, f);
+                s.v_j = axpy(s.v_j, -dt / m_j, f);
+                s.w_i = axpy(s.w_i, dt / (0.4 * m_i * r_i * r_i), r.torque_i);
+                s.w_j = axpy(s.w_j, dt / (0.4 * m_j * r_j * r_j), r.torque_j);
+            }
+            s.kinematics().v_rel[0].abs()
+        };
+        assert!(
+            slip_after(0.95 * limit) < 1e-6,
+            "{}",
+            slip_after(0.95 * limit)
+        );
+        assert!(
+            slip_after(1.05 * limit) > 1.0,
+            "{}",
+            slip_after(1.05 * limit)
+        );
+        let lim = l.explicit_limits(r_i, r_j, m_i, m_j);
+        assert!(lim.normal < lim.tangential && lim.rolling == f64::INFINITY);
+    }
 }

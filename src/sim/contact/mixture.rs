@@ -16,10 +16,11 @@
 //! single-material law, so equal materials give that law's constants bit for bit.
 
 use super::cohesion::MAX_SPECIES;
-use super::{
-    Composed, ContactLaw, ContactResponse, CoulombSpring, HertzMindlin, LinearSpringDashpot,
-    NormalLaw, PairKinematics, RollingResistance,
-};
+use super::composed::Composed;
+use super::normal::{HertzMindlin, LinearSpringDashpot, NormalLaw};
+use super::pair::{ContactLaw, ContactResponse, PairKinematics};
+use super::rolling::RollingResistance;
+use super::tangential::CoulombSpring;
 use crate::sim::base::params::{ElasticModel, PairFriction, SpeciesMaterial};
 use crate::sim::base::vec3::V3;
 

@@ -3,7 +3,7 @@
 //! Neither clamps the force at zero near the end of a contact: the exact restitution
 //! relations below assume the full dashpot force until the overlap closes (as LAMMPS `hooke`).
 
-use super::EffectiveMass;
+use super::pair::EffectiveMass;
 
 /// What a normal unit returns for one contact.
 #[derive(Clone, Copy, Debug)]

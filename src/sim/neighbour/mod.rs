@@ -23,6 +23,8 @@
 
 pub mod grid;
 pub mod levels;
+#[cfg(test)]
+mod levels_tests;
 pub mod saved;
 
 use crate::sim::base::vec3::*;
