@@ -527,6 +527,11 @@ pub fn run_scene(
             .warnings
             .extend(pressure_warning(&rheology, target));
     }
+    if walls.is_some() {
+        let steady = rheology.steady_strain;
+        let fill = super::run_walls::gap_fill_warning(scene, &samples, steady);
+        rheology.warnings.extend(fill);
+    }
     let quality = verdict(&rheology, targets);
     let figures = RunFigures {
         steps,

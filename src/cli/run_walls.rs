@@ -23,9 +23,10 @@ use rheocal::scene::wall_shear::{
 };
 use rheocal::scene::Scene;
 use rheocal::sim::neighbour::PairList;
+use rheocal::sim::wall_shear::BULK_EXCLUSION_DIAMETERS;
 use rheocal::sim::walls::WallLayout;
 use rheocal::sim::world::World;
-use rheocal::sim::{Sample, ShearObserver, SimError, Simulation};
+use rheocal::sim::{CellKind, Sample, ShearObserver, SimError, Simulation, WallLoad};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Map, Value};
 use std::path::Path;
@@ -230,7 +231,14 @@ pub fn write_outputs(
         put(m, "wall_normal_stress", f.wall_normal_stress);
         put(m, "bottom_normal_stress", f.bottom_normal_stress);
         put(m, "gap", f.gap);
+        put(m, "nominal_shear_rate", f.nominal_shear_rate);
     }
+    m.insert(
+        "shear_rate_definition".into(),
+        json!(format!(
+            "shear_rate and I of a wall cell are the bulk's: per sample the least-squares slope dv_x/dy of the grains' velocities against their heights, over the grains more than {BULK_EXCLUSION_DIAMETERS} mean diameters (at most a quarter of the gap) from both inner wall surfaces; nominal_shear_rate = U_wall/gap includes the slip at the walls"
+        )),
+    );
     m.insert("wall_area".into(), json!(lay.area));
     m.insert("size_xz".into(), json!(lay.size_xz));
     m.insert("grain_mass".into(), json!(lay.grain_mass));
@@ -275,4 +283,41 @@ pub fn write_neighbours(
     write_atomic(&out.join("small_neighbours.csv"), &text)?;
     m.insert("small_neighbours_mean".into(), json!(histogram_mean(&hist)));
     Ok(())
+}
+
+/// A loaded wall cell whose grains settle to less than this fraction of the requested
+/// `cell.gap` gets a warning: the run measured a thinner layer than the scene asked for.
+pub const GAP_FILL_FRACTION: f64 = 0.8;
+
+/// The warning for a loaded wall cell whose grains cannot fill the requested gap (the mean
+/// gap of the steady samples below `GAP_FILL_FRACTION` of `cell.gap`), with the grain count
+/// that would fill it.
+pub fn gap_fill_warning(scene: &Scene, samples: &[Sample], steady_strain: f64) -> Option<String> {
+    let p = scene.params();
+    let CellKind::WallShear(wp) = &p.cell.kind else {
+        return None;
+    };
+    if wp.load == WallLoad::FixedGap {
+        return None;
+    }
+    let gaps: Vec<f64> = samples
+        .iter()
+        .filter(|s| s.strain >= steady_strain)
+        .map(|s| s.gap)
+        .collect();
+    if gaps.is_empty() {
+        return None;
+    }
+    let gap = gaps.iter().sum::<f64>() / gaps.len() as f64;
+    if gap >= GAP_FILL_FRACTION * wp.gap {
+        return None;
+    }
+    let d = p.particles.diameter;
+    let needed = (p.particles.count as f64 * wp.gap / gap).ceil();
+    Some(format!(
+        "the {} grains fill a gap of only {:.1} mean diameters under the load, not the requested cell.gap = {:.1}: about {needed} grains would fill it (particles.count), or set cell.gap to what they fill",
+        p.particles.count,
+        gap / d,
+        wp.gap / d
+    ))
 }

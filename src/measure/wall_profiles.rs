@@ -132,6 +132,8 @@ pub struct WallFigures {
     pub granular_flux: Estimate,
     /// Gap between the inner wall surfaces, m.
     pub gap: Estimate,
+    /// U_wall/gap, wall slip included, 1/s.
+    pub nominal_shear_rate: Estimate,
 }
 
 /// Block-averaged wall figures over the samples at strain ≥ `steady_strain`; `flux[k]` is
@@ -142,7 +144,7 @@ pub fn wall_figures(
     steady_strain: f64,
     area: f64,
 ) -> Option<WallFigures> {
-    let rows: Vec<[f64; 6]> = samples
+    let rows: Vec<[f64; 7]> = samples
         .iter()
         .zip(flux)
         .filter(|(s, _)| s.strain >= steady_strain)
@@ -154,13 +156,14 @@ pub fn wall_figures(
                 -s.wall_force[0][1] / area,
                 *f,
                 s.gap,
+                s.nominal_shear_rate,
             ]
         })
         .collect();
     if rows.len() < 2 {
         return None;
     }
-    let tau = (0..6)
+    let tau = (0..7)
         .map(|k| integrated_autocorr_time(&rows.iter().map(|r| r[k]).collect::<Vec<_>>()).tau_int)
         .fold(0.5, f64::max);
     let blocks = block_means(&rows, choose_blocking(rows.len(), tau));
@@ -178,5 +181,6 @@ pub fn wall_figures(
         bottom_normal_stress: est(3),
         granular_flux: est(4),
         gap: est(5),
+        nominal_shear_rate: est(6),
     })
 }

@@ -17,6 +17,10 @@ const BALANCE_SLACK: f64 = 0.02;
 /// Interior rows: farther than this many mean diameters from the inner wall surfaces (two
 /// kernel widths, where the bounded kernel loses no mass).
 const INTERIOR_DIAMETERS: f64 = 2.0;
+/// The summary's bulk shear rate (a least-squares slope over the grains, per sample) against
+/// the slope of the kernel-smoothed, time-averaged profile over the interior rows: two
+/// estimators of one slope, which differ by the kernel's smoothing and the band edges.
+const BULK_RATE_TOLERANCE: f64 = 0.05;
 /// Diameter of the test grains (`common::grains`), m.
 const D: f64 = 1.0e-3;
 /// μ(I) of the same grains (friction 0.5, polydispersity 0.1, κ = 1e4, e = 0.5) measured in
@@ -169,6 +173,28 @@ fn wall_shear_stress_is_the_uniform_bulk_shear_stress_and_the_wall_holds_the_pre
     let (slope, r2) = line_fit(&y, &v);
     assert!(r2 > 0.98, "velocity profile R² = {r2}");
     assert!(slope > 0.0 && v.iter().all(|x| *x > 0.0 && *x < u));
+    // The summary's shear rate (and so I) is the bulk's, the slope of the grains' velocities
+    // away from the walls, which the profile's interior slope measures too; the nominal
+    // U/gap, wall slip included, stands beside it and is larger.
+    let rate = num(&s, "shear_rate");
+    assert!(
+        (rate / slope - 1.0).abs() < BULK_RATE_TOLERANCE,
+        "summary shear rate {rate} vs the profile's bulk slope {slope}"
+    );
+    let nominal = num(&s, "nominal_shear_rate");
+    assert!(
+        (nominal * num(&s, "gap") / u - 1.0).abs() < 0.01,
+        "nominal rate {nominal} vs U/gap"
+    );
+    assert!(
+        rate < nominal,
+        "bulk {rate} vs nominal {nominal}: the walls slip"
+    );
+    let i_bulk = rate * D / (num(&s, "P") / 2500.0).sqrt();
+    assert!(
+        (num(&s, "I") / i_bulk - 1.0).abs() < 0.05,
+        "I is the bulk's"
+    );
     // The granular flux is Δz ∫ vx dy over the gap: between 0 and U × gap × Δz.
     let flux = num(&s, "granular_flux");
     let gap = num(&s, "gap");
@@ -277,4 +303,30 @@ fn gravity_loads_the_bed_hydrostatically_over_a_creeping_zone_that_kim_kamrin_re
     assert_eq!(fit["n_points"].as_u64().unwrap() as usize, rows.len());
     let r2 = fit["r2"].as_f64().unwrap();
     assert!(r2 > 0.8, "kim-kamrin collapse R² = {r2}");
+}
+
+#[test]
+fn grains_that_cannot_fill_the_requested_gap_say_so() {
+    // 150 grains over 8d × 8d settle to about 3 d under the load, far below gap = 10.
+    let body = format!(
+        "{WALLS}gap = 10.0\n\n[control]\nwall_velocity = 0.1\npressure = 100.0\n\n\
+         [run]\nstrain = 0.6\nsteady_strain = 0.3\nsample_strain = 0.012\nseed = 2\nthreads = 1\n"
+    );
+    let (s, _, _) = run("underfilled", 150, &body);
+    let gap = num(&s, "gap") / D;
+    assert!(gap < 6.0, "gap {gap} d");
+    let warnings: Vec<&str> = s["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap())
+        .collect();
+    let fill = warnings
+        .iter()
+        .find(|w| w.contains("fill a gap of only"))
+        .unwrap_or_else(|| panic!("no fill warning in {warnings:?}"));
+    assert!(
+        fill.contains("cell.gap = 10.0") && fill.contains("grains would fill it"),
+        "{fill}"
+    );
 }

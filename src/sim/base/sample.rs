@@ -34,8 +34,13 @@ pub struct Sample {
     pub rattler_fraction: f64,
     /// Granular temperature T = ⟨|δv|²⟩/3 (unweighted mean over particles), m²/s².
     pub granular_temperature: f64,
-    /// Imposed shear rate at this sample, 1/s.
+    /// Shear rate of this sample, 1/s: the imposed one in the periodic cell; in a walled cell
+    /// the measured bulk rate (`cells::wall_shear::bulk_shear_rate`: wall slip excluded).
     pub shear_rate: f64,
+    /// The nominal rate U_wall/gap of a walled cell (wall slip included), 1/s; the imposed
+    /// rate in the periodic cell.
+    #[serde(default)]
+    pub nominal_shear_rate: f64,
     /// Cell edge lengths, m.
     pub cell: [f64; 3],
     /// Mean overlap / mean diameter over the contacts (δ/(Ri+Rj) averaged).

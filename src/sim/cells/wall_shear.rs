@@ -217,8 +217,47 @@ fn sample_walls(
     } else {
         0.0
     };
-    s.shear_rate = s.wall_velocity / s.gap;
+    s.nominal_shear_rate = s.wall_velocity / s.gap;
+    s.shear_rate = bulk_shear_rate(w, lay, sim.params.particles.diameter);
     Ok(s)
+}
+
+/// Grains closer than this many mean diameters to either inner wall surface are left out of
+/// the bulk shear rate (the layers where the rough wall slips and orders the grains), or a
+/// quarter of the gap if that is less.
+pub const BULK_EXCLUSION_DIAMETERS: f64 = 2.0;
+
+/// The band of grain centres the bulk shear rate is fitted over: from `BULK_EXCLUSION_DIAMETERS`
+/// mean diameters `d` above the bottom wall's inner surface to as far below the top one's, m.
+pub fn bulk_band(w: &World, lay: &WallLayout, d: f64) -> (f64, f64) {
+    let lo = lay.bottom_y + 0.5 * lay.diameter;
+    let hi = top_y(w) - 0.5 * lay.diameter;
+    let e = (BULK_EXCLUSION_DIAMETERS * d).min(0.25 * (hi - lo));
+    (lo + e, hi - e)
+}
+
+/// The bulk shear rate of a wall cell, 1/s: the least-squares slope dv_x/dy of the grains'
+/// velocities against their heights over `bulk_band` (NaN with fewer than two heights there).
+/// The nominal U_wall/gap includes the slip at the walls and overstates the rate the grains
+/// shear at.
+pub fn bulk_shear_rate(w: &World, lay: &WallLayout, d: f64) -> f64 {
+    let (lo, hi) = bulk_band(w, lay, d);
+    let (mut n, mut sy, mut sv, mut syy, mut syv) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for i in (0..w.len()).filter(|&i| w.is_grain(i)) {
+        let (y, v) = (w.pos[i][1], w.vel[i][0]);
+        if y >= lo && y <= hi {
+            n += 1.0;
+            sy += y;
+            sv += v;
+            syy += y * y;
+            syv += y * v;
+        }
+    }
+    let var = syy - sy * sy / n;
+    if n < 2.0 || !(var > 0.0) {
+        return f64::NAN;
+    }
+    (syv - sy * sv / n) / var
 }
 
 impl Simulation {

@@ -289,6 +289,7 @@ impl Simulation {
             rattler_fraction: backbone.rattler_fraction,
             granular_temperature: kin.v2 / (3.0 * n),
             shear_rate: w.shear_rate,
+            nominal_shear_rate: w.shear_rate,
             cell: w.cell.l,
             mean_overlap: if c.contacts > 0.0 {
                 c.overlap_ratio / c.contacts
