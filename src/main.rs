@@ -34,6 +34,16 @@ enum Command {
     Merge(cli::merge::Args),
 }
 
+/// The start of the message `print!`/`println!` panic with when stdout is gone (std's
+/// wording: "failed printing to stdout: Broken pipe (os error 32)").
+const STDOUT_FAILED: &str = "failed printing to stdout";
+
+/// True if a panic message says stdout's reader went away (`rheocal ... | head`): the
+/// reader has all it wanted, so the command ends quietly with exit code 0.
+fn is_closed_stdout(msg: &str) -> bool {
+    msg.starts_with(STDOUT_FAILED) && msg.contains("Broken pipe")
+}
+
 fn main() {
     // Safety net: a bug must still end in one line and exit code 1, not a trace.
     std::panic::set_hook(Box::new(|info| {
@@ -43,6 +53,9 @@ fn main() {
             .map(|s| s.to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown panic".into());
+        if is_closed_stdout(&msg) {
+            std::process::exit(0);
+        }
         let loc = info
             .location()
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
@@ -63,6 +76,7 @@ fn main() {
     });
     match result {
         Ok(Ok(())) => {}
+        Ok(Err(e)) if e.is_closed_stdout() => {}
         Ok(Err(e)) => {
             eprintln!("error: {e}");
             std::process::exit(e.exit_code());

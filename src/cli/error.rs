@@ -10,6 +10,9 @@ pub enum CliError {
     BadInput(String),
     /// The input was fine but the work failed (blow-up, I/O): exit code 1.
     Failed(String),
+    /// Whoever read stdout stopped reading (`rheocal ... | head`): not a failure, the
+    /// command ends quietly with exit code 0.
+    ClosedStdout,
 }
 
 impl CliError {
@@ -23,7 +26,12 @@ impl CliError {
         match self {
             CliError::BadInput(_) => 2,
             CliError::Failed(_) => 1,
+            CliError::ClosedStdout => 0,
         }
+    }
+    /// True for the closed-stdout case, which prints nothing.
+    pub fn is_closed_stdout(&self) -> bool {
+        matches!(self, CliError::ClosedStdout)
     }
 }
 
@@ -35,6 +43,7 @@ impl fmt::Display for CliError {
                 let one_line: String = m.replace('\n', "; ");
                 write!(f, "{one_line}")
             }
+            CliError::ClosedStdout => write!(f, "stdout closed"),
         }
     }
 }
@@ -43,6 +52,9 @@ impl std::error::Error for CliError {}
 
 impl From<std::io::Error> for CliError {
     fn from(e: std::io::Error) -> Self {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            return CliError::ClosedStdout;
+        }
         CliError::Failed(format!("I/O error: {e}"))
     }
 }
