@@ -97,7 +97,7 @@ fn bad_input_is_one_line_and_exit_code_2() {
     let cases: [(&[&str], &str); 10] = [
         (
             &["jopp", "--at", "0.1"],
-            "unknown law 'jopp'; valid laws: jop, hm, barker",
+            "unknown law 'jopp'; did you mean jop? (known: jop, hm, barker",
         ),
         (
             &["jop", "--param", "mu=0.3", "--at", "0.1"],
@@ -186,4 +186,54 @@ fn long_help_lists_every_law_with_its_parameters() {
         help.contains("barker             I -> mu; mu_s, mu_2, I0, [alpha=1.9], [I1: derived]"),
         "{help}"
     );
+}
+
+#[test]
+fn law_names_ignore_case() {
+    let v = json(&[
+        "JOP",
+        "--param",
+        "mu_s=0.38",
+        "--param",
+        "mu_2=0.64",
+        "--param",
+        "I0=0.279",
+        "--at",
+        "0.279",
+    ]);
+    assert_eq!(v["law"], "jop");
+    // At I = I0 the law is halfway: (0.38 + 0.64) / 2.
+    assert!((v["values"][0].as_f64().unwrap() - 0.51).abs() < 1e-12);
+}
+
+#[test]
+fn a_closed_stdout_ends_quietly_with_exit_code_0() {
+    // 20000 points print far more than a pipe buffer holds, so the writes meet the closed
+    // reading end whenever it closes (`rheocal eval ... | head -c 0`).
+    let at = vec!["0.1"; 20000].join(",");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rheocal"))
+        .args([
+            "eval",
+            "jop",
+            "--param",
+            "mu_s=0.38",
+            "--param",
+            "mu_2=0.64",
+            "--param",
+            "I0=0.3",
+            "--at",
+            &at,
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("run rheocal");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr),
+        "",
+        "a closed pipe is not an error"
+    );
+    assert_eq!(out.status.code(), Some(0));
 }

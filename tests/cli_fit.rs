@@ -260,8 +260,8 @@ fn unknown_law_and_bad_parameters_are_one_line_errors() {
     let c = csv.to_str().unwrap();
     for (args, msg) in [
         (
-            vec!["--law", "nope"],
-            "error: --law: unknown law 'nope' (known: ",
+            vec!["--law", "zzzz"],
+            "error: --law: unknown law 'zzzz' (known: ",
         ),
         (
             vec!["--law", "jop", "--fix", "mu_x=1"],
@@ -286,4 +286,183 @@ fn unknown_law_and_bad_parameters_are_one_line_errors() {
             "{a:?}: {err}"
         );
     }
+}
+
+/// 20 jop records with σ and a `quality` column flagging rows 4 and 8.
+fn flagged_csv(dir: &std::path::Path) -> std::path::PathBuf {
+    let csv = write_law_csv(
+        dir,
+        "plain.csv",
+        "jop",
+        &JOP,
+        &[geomspace(1e-3, 1.0, 20)],
+        &[0.003; 20],
+        5,
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut out = String::new();
+    for (k, line) in text.lines().enumerate() {
+        let q = match k {
+            0 => "quality",
+            4 => "not_steady",
+            8 => "drift",
+            _ => "ok",
+        };
+        out += &format!("{line},{q}\n");
+    }
+    let path = dir.join("flagged.csv");
+    std::fs::write(&path, out).unwrap();
+    path
+}
+
+#[test]
+fn flagged_rows_are_left_out_with_one_line_unless_kept() {
+    let dir = scratch("flagged");
+    let csv = flagged_csv(&dir);
+    let c = csv.to_str().unwrap();
+    let out = rheocal(&["fit", c, "--law", "jop", "--json", "--no-plots"]);
+    assert_eq!(out.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        err.trim(),
+        format!("note: {c}: 2 row(s) flagged in column 'quality' left out: row 4 (not_steady), row 8 (drift) (--keep-flagged fits them)")
+    );
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r["n_points"], 18);
+    let kept = fit_json(&[c, "--law", "jop", "--keep-flagged", "--no-plots"]);
+    assert_eq!(kept["n_points"], 20);
+}
+
+#[test]
+fn out_onto_an_existing_file_is_refused_unless_forced() {
+    let dir = scratch("force");
+    let csv = hm_csv(&dir, 4);
+    let c = csv.to_str().unwrap();
+    let out_path = dir.join("p.toml");
+    std::fs::write(&out_path, "keep me").unwrap();
+    let o = out_path.to_str().unwrap();
+    let out = rheocal(&["fit", c, "--law", "hm", "--out", o, "--no-plots"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr).trim(),
+        format!("error: --out {o}: the file exists (pass --force to overwrite it)")
+    );
+    assert_eq!(std::fs::read_to_string(&out_path).unwrap(), "keep me");
+    let out = rheocal(&["fit", c, "--law", "hm", "--out", o, "--force", "--no-plots"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(std::fs::read_to_string(&out_path).unwrap().contains("hm"));
+    // A folder that does not exist is bad input too.
+    let missing = dir.join("no/such/dir/p.toml");
+    let out = rheocal(&[
+        "fit",
+        c,
+        "--law",
+        "hm",
+        "--out",
+        missing.to_str().unwrap(),
+        "--no-plots",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn duplicate_columns_and_short_rows_are_refused_with_file_line_and_column() {
+    let dir = scratch("short");
+    for (text, msg) in [
+        (
+            "I,mu,mu\n0.01,0.4,0.4\n",
+            "line 1, column 'mu': named twice (columns 2 and 3)",
+        ),
+        (
+            "I,mu,mu_err\n0.01,0.40,0.01\n0.02,0.41\n",
+            "line 3, column 'mu_err': missing (the row has 2 cells, the header 3 columns)",
+        ),
+    ] {
+        let csv = dir.join("bad.csv");
+        std::fs::write(&csv, text).unwrap();
+        let out = rheocal(&["fit", csv.to_str().unwrap(), "--law", "jop"]);
+        assert_eq!(out.status.code(), Some(2), "{text}");
+        assert_eq!(
+            String::from_utf8_lossy(&out.stderr).trim(),
+            format!("error: {}: {msg}", csv.display())
+        );
+    }
+}
+
+#[test]
+fn law_names_ignore_case_and_a_typo_gets_a_suggestion_naming_its_flag() {
+    let dir = scratch("names");
+    let csv = hm_csv(&dir, 2);
+    let c = csv.to_str().unwrap();
+    let r = fit_json(&[c, "--law", "HM", "--no-plots"]);
+    assert_eq!(r["law"], "hm");
+    for (flag, typed, msg) in [
+        (
+            "--law",
+            "jopp",
+            "error: --law: unknown law 'jopp'; did you mean jop? (known: ",
+        ),
+        (
+            "--compare",
+            "jop,hmm",
+            "error: --compare: unknown law 'hmm'; did you mean hm? (known: ",
+        ),
+    ] {
+        let out = rheocal(&["fit", c, flag, typed]);
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.starts_with(msg) && err.lines().count() == 1, "{err}");
+    }
+}
+
+#[test]
+fn fit_draws_data_curve_band_and_residuals_and_says_where() {
+    let dir = scratch("plots");
+    let csv = hm_csv(&dir, 6);
+    let out = rheocal(&["fit", csv.to_str().unwrap(), "--law", "hm"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for name in [
+        "hm_fit.svg",
+        "hm_fit.png",
+        "hm_fit_residuals.svg",
+        "hm_fit_residuals.png",
+    ] {
+        let p = dir.join(name);
+        assert!(text.contains(&format!("wrote {}", p.display())), "{text}");
+        assert!(std::fs::metadata(&p).unwrap().len() > 1000, "{name}");
+    }
+    let svg = std::fs::read_to_string(dir.join("hm_fit.svg")).unwrap();
+    // 40 data points, the band's polygon, the curve dashed beyond the data.
+    assert!(svg.matches("<circle").count() >= 40);
+    assert!(
+        svg.contains("95 % band") && svg.contains("<polygon"),
+        "no band"
+    );
+    assert!(svg.contains("beyond the data (extrapolated)"));
+    let png = image::open(dir.join("hm_fit.png")).unwrap();
+    assert!(png.width() > 900);
+}
+
+#[test]
+fn a_closed_stdout_ends_a_fit_quietly() {
+    let dir = scratch("pipe");
+    let csv = hm_csv(&dir, 8);
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_rheocal"))
+        .args([
+            "fit",
+            csv.to_str().unwrap(),
+            "--compare",
+            "jop,hm",
+            "--json",
+            "--no-plots",
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(String::from_utf8_lossy(&out.stderr), "");
+    assert_eq!(out.status.code(), Some(0));
 }

@@ -336,3 +336,44 @@ fn mu_of_i_and_theta_needs_theta_c_held_and_then_recovers_mu_loc() {
         assert!((v - t).abs() < 3.0 * se, "{name}: {v} ± {se} vs {t}");
     }
 }
+
+#[test]
+fn compare_refuses_laws_of_different_quantities_and_writes_the_winner() {
+    let dir = scratch("compare-out");
+    let csv = hm_csv(&dir, 13);
+    let c = csv.to_str().unwrap();
+    let out = rheocal(&["fit", c, "--compare", "jop,phi-hyperbolic"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.starts_with("error: --compare: Akaike weights rank laws of one quantity, but jop gives mu, phi-hyperbolic gives phi")
+            && err.lines().count() == 1,
+        "{err}"
+    );
+    let winner = dir.join("best.toml");
+    let out = rheocal(&[
+        "fit",
+        c,
+        "--compare",
+        "jop,hm",
+        "--json",
+        "--no-plots",
+        "--out",
+        winner.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(rows[0]["law"], "hm");
+    let (v, se) = (
+        rows[0]["params"]["mu_s"]["value"].as_f64().unwrap(),
+        rows[0]["params"]["mu_s"]["stderr"].as_f64().unwrap(),
+    );
+    assert!((v - 0.342).abs() < 3.0 * se, "{v} ± {se}");
+    let rec = std::fs::read_to_string(&winner).unwrap();
+    assert!(rec.contains("\"hm\""), "{rec}");
+}

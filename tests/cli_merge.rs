@@ -70,3 +70,24 @@ fn refuses_shards_of_different_sweeps() {
         "nothing written on refusal"
     );
 }
+
+#[test]
+fn the_merged_table_starts_with_its_header_and_reads_old_provenance_lines() {
+    let (a, out) = (dir("old"), dir("out-old"));
+    // An older shard began with a `#` provenance line.
+    std::fs::write(
+        a.join("rheology.csv"),
+        "# rheocal 0.1.0 seed 1\nscene_hash,I,mu\nh1,0.01,0.38\n",
+    )
+    .unwrap();
+    let o = merge(&[&a], &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let merged = std::fs::read_to_string(out.join("rheology.csv")).unwrap();
+    assert_eq!(merged, "scene_hash,I,mu\nh1,0.01,0.38\n");
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("rheology.csv.meta.json")).unwrap())
+            .unwrap();
+    assert_eq!(meta["made_by"], "rheocal merge");
+    assert_eq!(meta["rheocal_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(meta["scenes"], 1);
+}

@@ -2,6 +2,9 @@
 //! row. Columns are parsed and checked only when a fit asks for them, so an unused column
 //! may hold anything; a used one must be a finite number in every row (and non-negative
 //! where the quantity cannot be negative), or the error names the row and the column.
+//! The header must name each column once and every row must have a cell for every
+//! column. Lines starting with `#` are skipped (older rheocal files began with a `#`
+//! provenance line). A `quality` column flags rows: anything other than `ok` is flagged.
 
 use std::fmt;
 use std::path::Path;
@@ -19,6 +22,11 @@ pub const NON_NEGATIVE: &[&str] = &[
     "eta_s",
     "eta_n",
 ];
+
+/// The column that flags rows, written by `rheocal sweep`; absent means every row is ok.
+pub const QUALITY_COLUMN: &str = "quality";
+/// The one `quality` value of an unflagged row.
+pub const QUALITY_OK: &str = "ok";
 
 /// A CSV problem, in one line that names the row and the column where it can.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,9 +98,36 @@ impl Records {
         if names.iter().all(|n| n.is_empty()) {
             return Err(DataError(format!("{source}: the header row is empty")));
         }
+        let header_line = reader.position().line().saturating_sub(1).max(1);
+        for (j, n) in names.iter().enumerate() {
+            if let Some(k) = names[..j].iter().position(|m| m == n) {
+                return Err(DataError(format!(
+                    "{source}: line {header_line}, column '{}': named twice (columns {} and {})",
+                    shown(n),
+                    k + 1,
+                    j + 1
+                )));
+            }
+        }
         let mut rows = Vec::new();
         for (i, rec) in reader.records().enumerate() {
             let rec = rec.map_err(|e| DataError(format!("{source}: row {}: {e}", i + 1)))?;
+            let line = rec.position().map_or(0, |p| p.line());
+            if rec.len() < names.len() {
+                return Err(DataError(format!(
+                    "{source}: line {line}, column '{}': missing (the row has {} cells, the header {} columns)",
+                    shown(&names[rec.len()]),
+                    rec.len(),
+                    names.len()
+                )));
+            }
+            if rec.len() > names.len() {
+                return Err(DataError(format!(
+                    "{source}: line {line}, column {}: a cell beyond the header's {} columns",
+                    names.len() + 1,
+                    names.len()
+                )));
+            }
             rows.push(rec.iter().map(Cell::of).collect());
         }
         if rows.is_empty() {
@@ -138,6 +173,42 @@ impl Records {
     /// The column names in file order.
     pub fn names(&self) -> &[String] {
         &self.names
+    }
+
+    /// Rows flagged by the [`QUALITY_COLUMN`]: (row number from 1, its value) for every row
+    /// whose value is not [`QUALITY_OK`] (an empty cell is flagged too). None without the column.
+    pub fn flagged(&self) -> Vec<(usize, String)> {
+        let Some(j) = self.names.iter().position(|n| n == QUALITY_COLUMN) else {
+            return vec![];
+        };
+        self.rows
+            .iter()
+            .enumerate()
+            .filter_map(|(i, row)| {
+                let text = match row.get(j).unwrap_or(&Cell::Missing) {
+                    Cell::Text(t) if t == QUALITY_OK => return None,
+                    Cell::Text(t) => t.clone(),
+                    Cell::Num(v) => v.to_string(),
+                    Cell::Missing => "empty".to_string(),
+                };
+                Some((i + 1, text))
+            })
+            .collect()
+    }
+
+    /// The records without the rows numbered (from 1) in `rows`.
+    pub fn without_rows(&self, rows: &[usize]) -> Records {
+        Records {
+            names: self.names.clone(),
+            rows: self
+                .rows
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| !rows.contains(&(i + 1)))
+                .map(|(_, r)| r.clone())
+                .collect(),
+            source: self.source.clone(),
+        }
     }
 
     /// One column as numbers: every row must hold a finite number, non-negative for the
@@ -227,6 +298,50 @@ mod tests {
         );
         assert!(r.column("x").unwrap_err().0.contains("'a' is not a number"));
         assert!(r.column("zz").unwrap_err().0.contains("no column 'zz'"));
+    }
+
+    #[test]
+    fn duplicate_columns_and_short_rows_name_file_line_and_column() {
+        let e = Records::parse("I,mu,phi,mu\n0.1,0.4,0.6,0.41\n", "t.csv").unwrap_err();
+        assert_eq!(
+            e.0,
+            "t.csv: line 1, column 'mu': named twice (columns 2 and 4)"
+        );
+        // An old file's provenance line shifts the line numbers; it is still read.
+        let e = Records::parse(
+            "# rheocal 0.1\nI,mu,mu_err\n0.1,0.4,0.01\n0.2,0.45\n",
+            "t.csv",
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.0,
+            "t.csv: line 4, column 'mu_err': missing (the row has 2 cells, the header 3 columns)"
+        );
+        let e = Records::parse("I,mu\n0.1,0.4,9\n", "t.csv").unwrap_err();
+        assert_eq!(
+            e.0,
+            "t.csv: line 2, column 3: a cell beyond the header's 2 columns"
+        );
+        let old = Records::parse("# rheocal 0.1\nI,mu\n0.1,0.4\n", "t.csv").unwrap();
+        assert_eq!(old.column("mu").unwrap(), vec![0.4]);
+    }
+
+    #[test]
+    fn quality_flags_every_row_not_ok() {
+        let r = Records::parse(
+            "I,mu,quality\n0.1,0.4,ok\n0.2,0.45,not_steady\n0.3,0.5,\n0.4,0.52,ok\n",
+            "t.csv",
+        )
+        .unwrap();
+        let f = r.flagged();
+        assert_eq!(
+            f,
+            vec![(2, "not_steady".to_string()), (3, "empty".to_string())]
+        );
+        let kept = r.without_rows(&[2, 3]);
+        assert_eq!(kept.column("I").unwrap(), vec![0.1, 0.4]);
+        let plain = Records::parse("I,mu\n0.1,0.4\n", "t.csv").unwrap();
+        assert!(plain.flagged().is_empty());
     }
 
     #[test]

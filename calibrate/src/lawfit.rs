@@ -366,6 +366,7 @@ pub fn fit_joint(
     let mut at = 0;
     let mut part_index = 0;
     let mut warnings = fitted.verdict.warnings.clone();
+    let mut reasons = fitted.verdict.reasons.clone();
     for p in &parts {
         let full = l2.full(&fitted.optimum.theta);
         let offset = offsets[part_index];
@@ -397,13 +398,17 @@ pub fn fit_joint(
         let n = p.y.len();
         let part_res = &fitted.uncertainty.residuals[at..at + n];
         at += n;
-        warnings.extend(hints::for_law(
+        let hinted = hints::for_law(
             p.spec,
             &p.first_x,
             &resolved,
             &part_free,
             &fitted.verdict.flags,
-        ));
+        );
+        if !fitted.verdict.identifiable {
+            reasons.extend(hinted.iter().cloned());
+        }
+        warnings.extend(hinted);
         infos.push(PartInfo {
             law: p.spec.name.to_string(),
             x: p.x_cols.clone(),
@@ -436,6 +441,7 @@ pub fn fit_joint(
         residuals: unc.residuals.clone(),
         identifiable: fitted.verdict.identifiable,
         warnings,
+        reasons,
         loss,
         absolute_sigma,
         solver: fitted.optimum.solver.name().to_string(),

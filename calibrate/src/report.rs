@@ -83,6 +83,9 @@ pub struct FitReport {
     pub residuals: Vec<f64>,
     pub identifiable: bool,
     pub warnings: Vec<String>,
+    /// Why the fit is not identifiable (empty when it is): the verdict's findings, then the
+    /// plain-language hints of [`crate::hints`]; each is also among `warnings`.
+    pub reasons: Vec<String>,
     pub loss: Loss,
     pub absolute_sigma: bool,
     pub solver: String,

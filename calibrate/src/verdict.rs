@@ -46,6 +46,8 @@ pub enum Flag {
 pub struct Verdict {
     pub identifiable: bool,
     pub warnings: Vec<String>,
+    /// The warnings that made the fit not identifiable (a subset of `warnings`, in order).
+    pub reasons: Vec<String>,
     pub flags: Vec<Vec<Flag>>,
 }
 
@@ -63,6 +65,12 @@ pub fn short(v: f64) -> String {
     }
 }
 
+/// Records a warning that makes the fit not identifiable, in the warnings and the reasons.
+fn not_identifiable(warnings: &mut Vec<String>, reasons: &mut Vec<String>, w: String) {
+    reasons.push(w.clone());
+    warnings.push(w);
+}
+
 /// Judges a fit of free parameters `names` with values `theta` and domains `bounds`.
 pub fn judge(
     names: &[String],
@@ -74,22 +82,20 @@ pub fn judge(
     let k = names.len();
     let mut warnings = Vec::new();
     let mut flags = vec![Vec::new(); k];
-    let mut identifiable = true;
+    let mut reasons = Vec::new();
     if unc.n_obs <= k {
-        identifiable = false;
-        warnings.push(format!(
+        not_identifiable(&mut warnings, &mut reasons, format!(
             "{} data points for {} free parameters: the fit is not determined (it needs more points than parameters; fix some with --fix name=value)",
             unc.n_obs, k
         ));
     }
     if unc.singular || unc.condition > CONDITION_LIMIT {
-        identifiable = false;
         let who: Vec<&str> = if unc.null_params.is_empty() {
             names.iter().map(String::as_str).collect()
         } else {
             unc.null_params.iter().map(|&j| names[j].as_str()).collect()
         };
-        warnings.push(format!(
+        not_identifiable(&mut warnings, &mut reasons, format!(
             "the data cannot separate {} (J^T J is {}, condition number {}): some combination of them is not measured",
             who.join(", "),
             if unc.singular { "singular" } else { "ill-conditioned" },
@@ -127,9 +133,8 @@ pub fn judge(
         }
         let rel = unc.stderr[j] / theta[j].abs();
         if !(rel <= REL_ERROR_LIMIT) {
-            identifiable = false;
             flags[j].push(Flag::LargeError);
-            warnings.push(format!(
+            not_identifiable(&mut warnings, &mut reasons, format!(
                 "{} = {} ± {}: the uncertainty is larger than the value, the data do not constrain {}",
                 names[j],
                 short(theta[j]),
@@ -154,10 +159,9 @@ pub fn judge(
         for j in i + 1..k {
             let c = unc.correlation[(i, j)];
             if c.abs() > CORRELATION_LIMIT {
-                identifiable = false;
                 flags[i].push(Flag::Correlated);
                 flags[j].push(Flag::Correlated);
-                warnings.push(format!(
+                not_identifiable(&mut warnings, &mut reasons, format!(
                     "{} and {} are correlated at {:.4}: the data fix a combination of them, not each one",
                     names[i], names[j], c
                 ));
@@ -179,9 +183,8 @@ pub fn judge(
                 if at_bound && matches!(limit, Limit::Bound(_)) {
                     continue;
                 }
-                identifiable = false;
                 flags[j].push(Flag::OpenInterval);
-                warnings.push(format!(
+                not_identifiable(&mut warnings, &mut reasons, format!(
                     "the 95 % profile interval of {} {what}: the data exclude no value of {} on that side",
                     names[j], names[j]
                 ));
@@ -189,8 +192,9 @@ pub fn judge(
         }
     }
     Verdict {
-        identifiable,
+        identifiable: reasons.is_empty(),
         warnings,
+        reasons,
         flags,
     }
 }

@@ -7,7 +7,7 @@
 use super::progress::Progress;
 use super::sweep;
 use super::CliError;
-use rheocal::plot::{curve_plot, residual_plot, timeseries_plot, Band, Curve, Points};
+use rheocal::plot::{curve_plot, residual_plot, timeseries_plot, Band, Curve, Points, Series};
 use rheocal_calibrate::compare::{compare, table, Ranked};
 use rheocal_calibrate::data::Records;
 use rheocal_calibrate::export::{export, Lang};
@@ -149,7 +149,8 @@ fn read_timeseries(path: &Path, cols: &[&str]) -> Result<(Vec<f64>, Vec<Vec<f64>
 
 /// A text column of a CSV file (the scene hashes of rheology.csv).
 fn text_column(path: &Path, name: &str) -> Result<Vec<String>, CliError> {
-    let mut rdr = csv::Reader::from_path(path)
+    let mut rdr = super::csv_meta::reader(false)
+        .from_path(path)
         .map_err(|e| CliError::failed(format!("{}: {e}", path.display())))?;
     let j = rdr
         .headers()
@@ -206,7 +207,8 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         &MU_LAWS.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
         &LawRequest::new("jop"),
         Settings::default(),
-    );
+    )
+    .map_err(|e| CliError::failed(format!("μ(I) fits: {e}")))?;
     let phi_fit = fit_law(
         &records,
         &LawRequest::new("phi-hyperbolic"),
@@ -288,6 +290,7 @@ pub fn main(args: &Args) -> Result<(), CliError> {
             label: l,
             x: &grid,
             y,
+            band: None,
         })
         .collect();
     let mut plots = Vec::new();
@@ -327,6 +330,7 @@ pub fn main(args: &Args) -> Result<(), CliError> {
             label: "phi-hyperbolic",
             x: &grid,
             y: &phi_curve,
+            band: None,
         }],
         &[],
         true,
@@ -370,7 +374,18 @@ pub fn main(args: &Args) -> Result<(), CliError> {
                 &p,
                 &format!("run at I = {:.3e}: μ and φ against strain", i[k]),
                 &strain,
-                &[("μ", &cols[0]), ("φ", &cols[1])],
+                &[
+                    Series {
+                        label: "μ",
+                        y: &cols[0],
+                        level: None,
+                    },
+                    Series {
+                        label: "φ",
+                        y: &cols[1],
+                        level: None,
+                    },
+                ],
                 steady[k],
             )
             .map_err(plot_err)?;

@@ -3,7 +3,7 @@
 //! values and the derivative with respect to the law's first argument.
 
 use super::CliError;
-use rheocal_laws::{find, AnyLaw, LawError, LawSpec};
+use rheocal_laws::{AnyLaw, LawError, LawSpec};
 use serde_json::{json, Map, Value};
 
 /// Arguments of `rheocal eval`.
@@ -23,11 +23,7 @@ pub struct Args {
 }
 
 pub fn main(args: &Args) -> Result<(), CliError> {
-    let spec = find(&args.law).ok_or_else(|| {
-        bad(LawError::UnknownLaw {
-            name: args.law.clone(),
-        })
-    })?;
+    let spec = super::law_name::resolve(&args.law, "")?;
     let values = parse_params(spec, &args.params)?;
     let law = AnyLaw::build(spec.name, &values).map_err(bad)?;
     let points = parse_points(spec, &args.at)?;

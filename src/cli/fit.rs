@@ -1,9 +1,14 @@
 //! `rheocal fit`: fits a law (or several jointly with `--law a+b`, or ranks several with
 //! `--compare a,b,c`) to a CSV of rheology records and prints the parameters with their
-//! uncertainties and the identifiability verdict; `--out` writes the PARAMS.toml record.
+//! uncertainties and the identifiability verdict; `--out` writes the PARAMS.toml record
+//! (of the winner, with `--compare`) and refuses to overwrite a file unless `--force`;
+//! the data, the fitted curves with their 95 % bands and the normalised residuals are drawn
+//! beside it (`fit_plot`). Rows flagged by a `quality` column are left out unless
+//! `--keep-flagged`.
 
+use super::law_name::resolve;
 use super::CliError;
-use rheocal_calibrate::compare::{compare, table};
+use rheocal_calibrate::compare::{compare, row_json, same_quantity, table};
 use rheocal_calibrate::data::Records;
 use rheocal_calibrate::engine::FitError;
 use rheocal_calibrate::lawfit::{fit_joint, LawRequest, Settings, SigmaChoice};
@@ -57,9 +62,77 @@ pub struct Args {
     /// Print JSON instead of the text report.
     #[arg(long)]
     pub json: bool,
-    /// Write the calibration record (PARAMS.toml) here.
+    /// Write the calibration record (PARAMS.toml) here (with --compare: the winner's).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Overwrite an existing --out file (without it an existing file is refused).
+    #[arg(long)]
+    pub force: bool,
+    /// Fit rows flagged by the quality column too (any value but `ok`); they are left out by default.
+    #[arg(long)]
+    pub keep_flagged: bool,
+    /// Folder of the plots (default: the folder of --out, else of DATA).
+    #[arg(long)]
+    pub plots: Option<PathBuf>,
+    /// Draw no plots.
+    #[arg(long, conflicts_with = "plots")]
+    pub no_plots: bool,
+}
+
+/// Refuse `--out FILE` onto an existing file unless `--force` (the rule of every command
+/// that writes one file): a calibration record is not lost by a repeated command.
+pub fn check_out_file(out: &std::path::Path, force: bool) -> Result<(), CliError> {
+    if out.exists() && !force {
+        return Err(CliError::bad(format!(
+            "--out {}: the file exists (pass --force to overwrite it)",
+            out.display()
+        )));
+    }
+    if out.is_dir() {
+        return Err(CliError::bad(format!(
+            "--out {}: is a folder, not a file",
+            out.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Write `text` to `--out`; a path that cannot be written is bad input.
+fn write_out(out: &std::path::Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(out, text)
+        .map_err(|e| CliError::bad(format!("--out {}: cannot write: {e}", out.display())))
+}
+
+/// The records without their flagged rows (unless `keep`), and the one-line note saying
+/// which rows were left out and why.
+fn drop_flagged(
+    records: Records,
+    keep: bool,
+    source: &str,
+) -> Result<(Records, Option<String>), CliError> {
+    let flagged = records.flagged();
+    if flagged.is_empty() || keep {
+        return Ok((records, None));
+    }
+    let listed: Vec<String> = flagged
+        .iter()
+        .map(|(row, why)| format!("row {row} ({why})"))
+        .collect();
+    let note = format!(
+        "{source}: {} row(s) flagged in column '{}' left out: {} (--keep-flagged fits them)",
+        flagged.len(),
+        rheocal_calibrate::data::QUALITY_COLUMN,
+        listed.join(", ")
+    );
+    if flagged.len() == records.len() {
+        return Err(CliError::bad(format!(
+            "{source}: every row is flagged in column '{}': {} (--keep-flagged fits them)",
+            rheocal_calibrate::data::QUALITY_COLUMN,
+            listed.join(", ")
+        )));
+    }
+    let rows: Vec<usize> = flagged.iter().map(|f| f.0).collect();
+    Ok((records.without_rows(&rows), Some(note)))
 }
 
 fn fit_error(e: FitError) -> CliError {
@@ -113,16 +186,9 @@ fn requests(args: &Args, laws: &[String]) -> Result<Vec<LawRequest>, CliError> {
     };
     let mut out = Vec::new();
     for law in laws {
-        let spec = rheocal_laws::registry::find(law).ok_or_else(|| {
-            let names: Vec<&str> = rheocal_laws::registry::laws()
-                .iter()
-                .map(|l| l.name)
-                .collect();
-            CliError::bad(format!(
-                "--law: unknown law '{law}' (known: {})",
-                names.join(", ")
-            ))
-        })?;
+        let spec = rheocal_laws::registry::find(law)
+            .ok_or_else(|| CliError::failed(format!("law '{law}' not resolved")))?;
+        let law = &spec.name.to_string();
         let mut req = LawRequest::new(law);
         req.x = args.x.clone();
         req.y = args.y.clone();
@@ -170,13 +236,21 @@ fn requests(args: &Args, laws: &[String]) -> Result<Vec<LawRequest>, CliError> {
     Ok(out)
 }
 
+/// The registry names of the laws typed after `flag`.
+fn law_names(typed: &[String], flag: &str) -> Result<Vec<String>, CliError> {
+    typed
+        .iter()
+        .map(|l| resolve(l, flag).map(|s| s.name.to_string()))
+        .collect()
+}
+
 pub fn main(args: &Args) -> Result<(), CliError> {
     let bytes = std::fs::read(&args.data)
         .map_err(|e| CliError::bad(format!("cannot read {}: {e}", args.data.display())))?;
     let text = String::from_utf8(bytes.clone())
         .map_err(|_| CliError::bad(format!("{}: not UTF-8 text", args.data.display())))?;
-    let records =
-        Records::parse(&text, &args.data.display().to_string()).map_err(|e| CliError::bad(e.0))?;
+    let source = args.data.display().to_string();
+    let records = Records::parse(&text, &source).map_err(|e| CliError::bad(e.0))?;
     let loss: LossKind = args.loss.parse().map_err(CliError::bad)?;
     if let Some(s) = args.loss_scale {
         if !(s > 0.0 && s.is_finite()) {
@@ -185,61 +259,114 @@ pub fn main(args: &Args) -> Result<(), CliError> {
             )));
         }
     }
+    // Names first: a misspelt law is the first thing to hear about.
+    let (laws, flag) = match &args.law {
+        Some(law) => (
+            law_names(
+                &law.split('+').map(str::to_string).collect::<Vec<_>>(),
+                "--law",
+            )?,
+            "--law",
+        ),
+        None => (law_names(&args.compare, "--compare")?, "--compare"),
+    };
+    if flag == "--compare" {
+        let specs: Vec<_> = laws
+            .iter()
+            .filter_map(|l| rheocal_laws::registry::find(l))
+            .collect();
+        same_quantity(&specs).map_err(|e| CliError::bad(format!("--compare: {e}")))?;
+    }
+    if let Some(out) = &args.out {
+        check_out_file(out, args.force)?;
+    }
+    let (records, note) = drop_flagged(records, args.keep_flagged, &source)?;
+    if let Some(n) = &note {
+        eprintln!("note: {n}");
+    }
     let settings = Settings {
         loss,
         loss_scale: args.loss_scale,
         profile: !args.no_profile,
     };
-
-    if !args.compare.is_empty() {
-        if args.out.is_some() {
-            return Err(CliError::bad(
-                "--out writes one calibration: use it with --law, not --compare",
-            ));
-        }
-        let reqs = requests(args, &args.compare)?;
-        let rows = compare(&records, &args.compare, &reqs[0], settings);
-        if args.json {
-            let arr: Vec<_> = rows
-                .iter()
-                .map(|r| match &r.report {
-                    Ok(f) => json!({"law": r.law, "k": f.free.len(), "chi2_dof": f.chi2_dof, "aic": f.aic,
-                                    "delta_aic": r.delta_aic, "weight": r.weight, "bic": f.bic,
-                                    "identifiable": f.identifiable, "warnings": f.warnings}),
-                    Err(e) => json!({"law": r.law, "error": e.to_string()}),
-                })
-                .collect();
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&arr).expect("JSON of plain values")
-            );
-        } else {
-            print!("{}", table(&rows));
-        }
-        return Ok(());
-    }
-
-    let law = args
-        .law
-        .as_deref()
-        .expect("clap requires --law without --compare");
-    let laws: Vec<String> = law.split('+').map(|s| s.trim().to_string()).collect();
     let reqs = requests(args, &laws)?;
-    let report = fit_joint(&records, &reqs, settings).map_err(fit_error)?;
-    if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report.to_json()).expect("JSON of plain values")
-        );
+    let plot_dir = args.plots.clone().unwrap_or_else(|| {
+        args.out
+            .as_ref()
+            .unwrap_or(&args.data)
+            .parent()
+            .map(|p| p.to_path_buf())
+            .unwrap_or_default()
+    });
+    let plot = |fits: &[(&str, &rheocal_calibrate::report::FitReport)]| -> Vec<PathBuf> {
+        if args.no_plots {
+            return vec![];
+        }
+        let stem = args
+            .data
+            .file_stem()
+            .map_or("fit".into(), |s| s.to_string_lossy().to_string());
+        match super::fit_plot::draw(&records, fits, &plot_dir, &stem) {
+            Ok(paths) => paths,
+            Err(e) => {
+                eprintln!("warning: plots not written: {e}");
+                vec![]
+            }
+        }
+    };
+
+    let (report, shown, plots) = if flag == "--compare" {
+        let rows = compare(&records, &laws, &reqs[0], settings).map_err(fit_error)?;
+        let fitted: Vec<(&str, &rheocal_calibrate::report::FitReport)> = rows
+            .iter()
+            .filter_map(|r| r.report.as_ref().ok().map(|f| (r.law.as_str(), f)))
+            .collect();
+        let plots = plot(&fitted);
+        let shown = if args.json {
+            let arr: Vec<_> = rows.iter().map(row_json).collect();
+            // The array of rows, as before; the plots are listed in the text form.
+            serde_json::Value::Array(arr)
+        } else {
+            serde_json::Value::String(table(&rows))
+        };
+        let best = fitted.first().map(|f| f.1.clone());
+        if best.is_none() && args.out.is_some() {
+            return Err(CliError::failed(format!(
+                "no law could be fitted, no record written:\n{}",
+                table(&rows)
+            )));
+        }
+        (best, shown, plots)
     } else {
-        print!("{}", report.to_text());
+        let report = fit_joint(&records, &reqs, settings).map_err(fit_error)?;
+        let plots = plot(&[(report.law.as_str(), &report)]);
+        let shown = if args.json {
+            let mut j = report.to_json();
+            j["plots"] = json!(plots);
+            j["left_out"] = json!(note);
+            j
+        } else {
+            serde_json::Value::String(report.to_text())
+        };
+        (Some(report), shown, plots)
+    };
+    match &shown {
+        serde_json::Value::String(text) => print!("{text}"),
+        j => println!(
+            "{}",
+            serde_json::to_string_pretty(j).expect("JSON of plain values")
+        ),
     }
-    if let Some(out) = &args.out {
-        let rec = Record::of(&report, &args.data.display().to_string(), &bytes);
-        std::fs::write(out, rec.to_toml())
-            .map_err(|e| CliError::failed(format!("cannot write {}: {e}", out.display())))?;
+    if !args.json {
+        for p in &plots {
+            println!("wrote {}", p.display());
+        }
+    }
+    if let (Some(out), Some(report)) = (&args.out, &report) {
+        let rec = Record::of(report, &source, &bytes);
+        write_out(out, &rec.to_toml())?;
         if !args.json {
-            println!("wrote {}", out.display());
+            println!("wrote {} ({})", out.display(), report.law);
         }
     }
     Ok(())

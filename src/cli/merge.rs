@@ -1,7 +1,8 @@
 //! `rheocal merge DIR... --out DIR`: joins the `rheology.csv` of sweep shards run into
 //! separate folders (e.g. one per Slurm array task on node-local disks) into one table.
 //! Rows are keyed by their scene hash (the first column): a scene present in several shards
-//! is kept once, and shards with other columns are refused rather than mixed.
+//! is kept once, and shards with other columns are refused rather than mixed. The table
+//! starts with its header; its provenance (the inputs) goes to `rheology.csv.meta.json`.
 
 use super::CliError;
 use std::collections::HashSet;
@@ -29,8 +30,7 @@ fn table_path(p: &Path) -> PathBuf {
 
 /// Header and rows of one table.
 fn read(path: &Path) -> Result<(Vec<String>, Vec<Vec<String>>), CliError> {
-    let mut rdr = csv::ReaderBuilder::new()
-        .flexible(false)
+    let mut rdr = super::csv_meta::reader(false)
         .from_path(path)
         .map_err(|e| CliError::bad(format!("{}: cannot read: {e}", path.display())))?;
     let header: Vec<String> = rdr
@@ -125,6 +125,12 @@ pub fn main(args: &Args) -> Result<(), CliError> {
     f.write_all(&bytes)?;
     f.sync_all()?;
     std::fs::rename(&tmp, &target)?;
+    let sources: Vec<String> = inputs.iter().map(|p| p.display().to_string()).collect();
+    super::csv_meta::write_meta(
+        &target,
+        "rheocal merge",
+        serde_json::json!({"merged_from": sources, "scenes": rows.len(), "duplicates_dropped": duplicates}),
+    )?;
     println!(
         "merged {} table(s) into {}: {} scene(s), {} duplicate row(s) dropped",
         tables.len(),

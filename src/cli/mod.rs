@@ -2,11 +2,14 @@
 //! and a `main(&Args) -> Result<(), CliError>`. Parsing and validation happen here,
 //! once; the simulator and the fits receive plain structs.
 
+pub mod csv_meta;
 pub mod demo;
 pub mod error;
 pub mod eval;
 pub mod export;
 pub mod fit;
+pub mod fit_plot;
+pub mod law_name;
 pub mod merge;
 pub mod plan;
 pub mod progress;

@@ -18,7 +18,7 @@ use super::CliError;
 use rheocal::measure::observables::{derive, primitives};
 use rheocal::measure::suspension::suspension_numbers;
 use rheocal::measure::{analyse, pressure_warning, timeseries, Estimate, Grains, Rheology};
-use rheocal::plot::timeseries_plot;
+use rheocal::plot::{timeseries_plot, Series};
 use rheocal::scene::{self, Scene};
 use rheocal::sim::checkpoint::{previous_path, Checkpoint, Refusal, RunClock};
 use rheocal::sim::neighbour::PairList;
@@ -178,19 +178,33 @@ fn plots(
     let p: Vec<f64> = d.iter().map(|x| x.pressure).collect();
     let title = format!("{} (scene {})", scene.file, scene.hash);
     let fail = |e: rheocal::plot::PlotError| CliError::failed(format!("{}: {e}", out.display()));
+    let series = |label, y| Series {
+        label,
+        y,
+        level: None,
+    };
     timeseries_plot(
         &out.join("timeseries.svg"),
         &title,
         &strain,
-        &[("μ = −σxy/σyy", &mu), ("φ", &phi)],
+        &[series("μ = −σxy/σyy", &mu), series("φ", &phi)],
         r.steady_strain,
     )
     .map_err(fail)?;
+    // The imposed σyy, when the run holds one, drawn across the pressure panel.
+    let imposed = match scene.params().control.target {
+        Target::Pressure(target) => Some(target),
+        _ => None,
+    };
+    let level = imposed.map(|v| format!("imposed σyy = {v} Pa"));
     timeseries_plot(
         &out.join("pressure.svg"),
         &title,
         &strain,
-        &[("σyy (Pa)", &p)],
+        &[Series {
+            level: level.as_deref().zip(imposed),
+            ..series("σyy (Pa)", &p)
+        }],
         r.steady_strain,
     )
     .map_err(fail)

@@ -129,8 +129,7 @@ fn existing(path: &Path) -> Result<Option<ExistingRows>, CliError> {
     if !path.exists() {
         return Ok(None);
     }
-    let mut rdr = csv::ReaderBuilder::new()
-        .flexible(true)
+    let mut rdr = super::csv_meta::reader(true)
         .from_path(path)
         .map_err(|e| CliError::bad(format!("{}: cannot read: {e}", path.display())))?;
     let header: Vec<String> = rdr
@@ -245,6 +244,15 @@ pub fn run_sweep(args: &Args, progress: &Progress) -> Result<(), CliError> {
             HashSet::new()
         }
     };
+    // The header stays the first line; provenance goes beside the table.
+    if !super::csv_meta::meta_path(&csv_path).exists() {
+        super::csv_meta::write_meta(
+            &csv_path,
+            "rheocal sweep",
+            serde_json::json!({"sweep_file": args.sweep.display().to_string(),
+                               "rows": "one per scene, keyed by scene_hash; each run's summary.json (with its seed and scene hash) is in runs/<scene_hash>/"}),
+        )?;
+    }
     let mine: Vec<&SweepPoint> = sweep
         .points
         .iter()

@@ -1,8 +1,12 @@
 //! The three curve chart kinds rheocal draws. Each takes plain slices and a path, and writes
-//! one SVG file and a PNG beside it; axis ranges come from the data (with a margin), log axes where the data span
-//! decades.
+//! one SVG file and a PNG beside it; axis ranges come from the data (with a margin), log
+//! axes where the data span decades. The legend sits in a strip beside the plot, never
+//! on the data; a fitted curve is solid over the measured range and dashed beyond it
+//! (extrapolation); a curve may carry its uncertainty band. The time series puts each
+//! quantity on its own axes, with an imposed level (the imposed pressure) drawn in.
 
 use super::figure::{err, on_axes, write_svg_and_png, Axes, Chart, Figure, OnAxes, XAxis};
+use super::legend::{draw_legend, Mark, LEGEND_WIDTH};
 use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -16,12 +20,22 @@ pub struct Points<'a> {
     pub y_err: Option<&'a [f64]>,
 }
 
-/// A smooth curve (a fitted law evaluated on a grid).
+/// A smooth curve (a fitted law evaluated on a grid), with an optional band (lower and
+/// upper values on the same grid, e.g. the 95 % confidence band of a fit).
 pub struct Curve<'a> {
     pub label: &'a str,
     pub x: &'a [f64],
     pub y: &'a [f64],
+    pub band: Option<(&'a [f64], &'a [f64])>,
 }
+
+/// Opacity of a curve's uncertainty band.
+const CURVE_BAND_ALPHA: f64 = 0.2;
+/// Opacity of a shaded x interval, and of its legend sample.
+const X_BAND_ALPHA: f64 = 0.18;
+const GREY: RGBColor = RGBColor(120, 120, 120);
+/// Colour of the measured points.
+const DATA_BLUE: RGBColor = RGBColor(31, 119, 180);
 
 /// A shaded x interval (e.g. where the fitted μ(I) is ill-posed).
 pub struct Band<'a> {
@@ -75,6 +89,20 @@ pub fn curve_plot(
     bands: &[Band],
     log_x: bool,
 ) -> Result<(), PlotError> {
+    let labels = (x_label, y_label);
+    let fig = curve_figure(title, labels, points, curves, bands, log_x)?;
+    write_svg_and_png(path, &fig).map(|_| ())
+}
+
+/// The figure of [`curve_plot`], its axes worked out from the data.
+fn curve_figure<'a>(
+    title: &'a str,
+    labels: (&'a str, &'a str),
+    points: &'a Points<'a>,
+    curves: &'a [Curve<'a>],
+    bands: &'a [Band<'a>],
+    log_x: bool,
+) -> Result<CurveFigure<'a>, PlotError> {
     let xs = points
         .x
         .iter()
@@ -85,14 +113,20 @@ pub fn curve_plot(
     let errs = |i: usize| points.y_err.map_or(0.0, |e| e[i]);
     let ys = (0..points.y.len())
         .flat_map(|i| [points.y[i] - errs(i), points.y[i] + errs(i)])
-        .chain(curves.iter().flat_map(|c| c.y.iter().copied()));
+        .chain(curves.iter().flat_map(|c| c.y.iter().copied()))
+        .chain(
+            curves
+                .iter()
+                .filter_map(|c| c.band)
+                .flat_map(|(lo, hi)| lo.iter().chain(hi).copied()),
+        );
     let (y0, y1) = finite_range(ys).ok_or_else(|| err("no finite y values"))?;
     let x_axis = if log_x {
         (x_range.0 / LOG_AXIS_PAD, x_range.1 * LOG_AXIS_PAD)
     } else {
         padded(x_range.0, x_range.1)
     };
-    let fig = CurveFigure {
+    Ok(CurveFigure {
         title,
         points,
         curves,
@@ -101,11 +135,10 @@ pub fn curve_plot(
             x: x_axis,
             log_x,
             y: padded(y0, y1),
-            labels: (x_label, y_label),
+            labels,
             x_ticks: X_TICKS,
         },
-    };
-    write_svg_and_png(path, &fig).map(|_| ())
+    })
 }
 
 /// Tick labels along the x axis of a curve chart.
@@ -120,23 +153,100 @@ struct CurveFigure<'a> {
     axes: Axes<'a>,
 }
 
+/// Pixel size of a curve chart (the legend strip included).
+const CURVE_FIGURE_SIZE: (u32, u32) = (1100, 620);
+
+impl CurveFigure<'_> {
+    /// The x range of the measured points: curves are solid inside it, dashed outside.
+    fn measured(&self) -> Option<(f64, f64)> {
+        finite_range(
+            self.points
+                .x
+                .iter()
+                .zip(self.points.y)
+                .filter(|(_, y)| y.is_finite())
+                .map(|(&x, _)| x),
+        )
+    }
+
+    /// The legend entries, in drawing order.
+    fn legend(&self) -> Vec<(String, Mark)> {
+        let mut out = Vec::new();
+        let (x0, x1) = self.axes.x;
+        for b in self.bands {
+            if b.x0.max(x0) < b.x1.min(x1) {
+                out.push((b.label.to_string(), Mark::Area(GREY, 0.3)));
+            }
+        }
+        let measured = self.measured();
+        for (k, c) in self.curves.iter().enumerate() {
+            let color = PALETTE[k % PALETTE.len()];
+            out.push((c.label.to_string(), Mark::Line(color)));
+            if c.band.is_some() {
+                out.push((
+                    format!("{}: 95 % band", c.label),
+                    Mark::Area(color, CURVE_BAND_ALPHA),
+                ));
+            }
+            if let Some((a, z)) = measured {
+                if c.x.iter().any(|&x| x < a || x > z) && k == 0 {
+                    out.push(("beyond the data (extrapolated)".into(), Mark::Dashed(color)));
+                }
+            }
+        }
+        if !self.points.x.is_empty() {
+            out.push((self.points.label.to_string(), Mark::Dot(DATA_BLUE)));
+        }
+        out
+    }
+}
+
 impl Figure for CurveFigure<'_> {
     fn size(&self) -> (u32, u32) {
-        (900, 620)
+        CURVE_FIGURE_SIZE
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
-        let mut builder = ChartBuilder::on(root);
+        let width = root.dim_in_pixel().0;
+        let (plot, strip) = root.split_horizontally(width.saturating_sub(LEGEND_WIDTH));
+        let mut builder = ChartBuilder::on(&plot);
         builder
             .caption(self.title, ("sans-serif", 22))
             .margin(18)
             .x_label_area_size(48)
             .y_label_area_size(64);
-        on_axes(&mut builder, &self.axes, self)
+        on_axes(&mut builder, &self.axes, self)?;
+        draw_legend(&strip, &self.legend())
     }
 }
 
-/// Bands, curves, points and the legend on the built axes (linear or log x).
+/// Split a curve's finite points into runs inside `[a, z]` (solid) and outside (dashed):
+/// (is_inside, points) in x order of the grid.
+fn runs(x: &[f64], y: &[f64], measured: Option<(f64, f64)>) -> Vec<(bool, Vec<(f64, f64)>)> {
+    let mut out: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
+    for (&x, &y) in x.iter().zip(y) {
+        if !(x.is_finite() && y.is_finite()) {
+            out.push((true, vec![]));
+            continue;
+        }
+        let inside = measured.is_none_or(|(a, z)| x >= a && x <= z);
+        match out.last_mut() {
+            Some((i, run)) if *i == inside => run.push((x, y)),
+            Some((_, run)) => {
+                // Runs share their end point so the curve has no gap.
+                let joint = run.last().copied();
+                let mut next: Vec<(f64, f64)> = joint.into_iter().collect();
+                next.push((x, y));
+                out.push((inside, next));
+            }
+            None => out.push((inside, vec![(x, y)])),
+        }
+    }
+    out.retain(|(_, r)| r.len() > 1);
+    out
+}
+
+/// Bands, curves and points on the built axes (linear or log x).
 impl OnAxes for CurveFigure<'_> {
     fn draw<'a, DB: DrawingBackend + 'a, X: XAxis>(
         &self,
@@ -150,35 +260,45 @@ impl OnAxes for CurveFigure<'_> {
                 chart
                     .draw_series(std::iter::once(Rectangle::new(
                         [(a, y0), (z, y1)],
-                        RGBColor(120, 120, 120).mix(0.18).filled(),
+                        GREY.mix(X_BAND_ALPHA).filled(),
                     )))
-                    .map_err(err)?
-                    .label(b.label)
-                    .legend(|(x, y)| {
-                        Rectangle::new(
-                            [(x, y - 5), (x + 18, y + 5)],
-                            RGBColor(120, 120, 120).mix(0.3).filled(),
-                        )
-                    });
+                    .map_err(err)?;
             }
         }
+        let measured = self.measured();
         for (k, c) in curves.iter().enumerate() {
             let color = PALETTE[k % PALETTE.len()];
-            let line: Vec<(f64, f64)> =
-                c.x.iter()
-                    .zip(c.y)
-                    .filter(|(x, y)| x.is_finite() && y.is_finite())
-                    .map(|(&x, &y)| (x, y))
+            if let Some((lo, hi)) = c.band {
+                let ok =
+                    |i: &usize| c.x[*i].is_finite() && lo[*i].is_finite() && hi[*i].is_finite();
+                let idx: Vec<usize> = (0..c.x.len()).filter(ok).collect();
+                let outline: Vec<(f64, f64)> = idx
+                    .iter()
+                    .map(|&i| (c.x[i], hi[i]))
+                    .chain(idx.iter().rev().map(|&i| (c.x[i], lo[i])))
                     .collect();
-            chart
-                .draw_series(LineSeries::new(line, color.stroke_width(2)))
-                .map_err(err)?
-                .label(c.label)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                });
+                if outline.len() > 2 {
+                    chart
+                        .draw_series(std::iter::once(Polygon::new(
+                            outline,
+                            color.mix(CURVE_BAND_ALPHA).filled(),
+                        )))
+                        .map_err(err)?;
+                }
+            }
+            for (inside, run) in runs(c.x, c.y, measured) {
+                if inside {
+                    chart
+                        .draw_series(LineSeries::new(run, color.stroke_width(2)))
+                        .map_err(err)?;
+                } else {
+                    chart
+                        .draw_series(DashedLineSeries::new(run, 6, 5, color.stroke_width(2)))
+                        .map_err(err)?;
+                }
+            }
         }
-        let blue = RGBColor(31, 119, 180);
+        let blue = DATA_BLUE;
         if let Some(e) = points.y_err {
             chart
                 .draw_series(
@@ -207,16 +327,8 @@ impl OnAxes for CurveFigure<'_> {
                         .filter(|(_, y)| y.is_finite())
                         .map(|(&x, &y)| Circle::new((x, y), 4, blue.filled())),
                 )
-                .map_err(err)?
-                .label(points.label)
-                .legend(move |(x, y)| Circle::new((x + 9, y), 4, blue.filled()));
+                .map_err(err)?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
         Ok(())
     }
 }
@@ -231,7 +343,12 @@ pub fn residual_plot(
 ) -> Result<(), PlotError> {
     let curves: Vec<Curve> = series
         .iter()
-        .map(|(l, x, r)| Curve { label: l, x, y: r })
+        .map(|(l, x, r)| Curve {
+            label: l,
+            x,
+            y: r,
+            band: None,
+        })
         .collect();
     // Residual series are drawn as markers joined by thin lines around a zero line.
     let (x0, x1) = finite_range(
@@ -261,44 +378,93 @@ pub fn residual_plot(
     )
 }
 
-/// The time series of a run against strain, with the steady window shaded.
+/// One quantity of a time series, on its own axes; `level` is a value imposed on the run
+/// (the imposed pressure), drawn as a line across the panel with its label.
+pub struct Series<'a> {
+    pub label: &'a str,
+    pub y: &'a [f64],
+    pub level: Option<(&'a str, f64)>,
+}
+
+/// The time series of a run against strain, one panel per quantity (μ and φ do not share
+/// an axis), the steady window shaded in each.
 pub fn timeseries_plot(
     path: &Path,
     title: &str,
     strain: &[f64],
-    series: &[(&str, &[f64])],
+    series: &[Series],
     steady_start: f64,
 ) -> Result<(), PlotError> {
-    let curves: Vec<Curve> = series
-        .iter()
-        .map(|(l, y)| Curve {
-            label: l,
-            x: strain,
-            y,
-        })
-        .collect();
-    let last = strain.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if series.is_empty() {
+        return Err(err("a time series needs at least one quantity"));
+    }
+    let (s0, s1) = finite_range(strain.iter().copied()).ok_or_else(|| err("no finite strain"))?;
     let band = [Band {
         label: "steady window (averaged)",
         x0: steady_start,
-        x1: last,
+        x1: s1,
     }];
+    let ends = [s0, s1];
+    let levels: Vec<Option<[f64; 2]>> = series.iter().map(|s| s.level.map(|l| [l.1; 2])).collect();
+    let curves: Vec<Vec<Curve>> = series
+        .iter()
+        .zip(&levels)
+        .map(|(s, l)| {
+            let mut c = vec![Curve {
+                label: s.label,
+                x: strain,
+                y: s.y,
+                band: None,
+            }];
+            if let (Some((label, _)), Some(y)) = (s.level, l) {
+                c.push(Curve {
+                    label,
+                    x: &ends,
+                    y,
+                    band: None,
+                });
+            }
+            c
+        })
+        .collect();
     let none = Points {
         label: "",
         x: &[],
         y: &[],
         y_err: None,
     };
-    curve_plot(
-        path,
-        title,
-        "shear strain γ",
-        "value",
-        &none,
-        &curves,
-        &band,
-        false,
-    )
+    let panels: Vec<CurveFigure> = series
+        .iter()
+        .zip(&curves)
+        .enumerate()
+        .map(|(k, (s, c))| {
+            let caption = if k == 0 { title } else { "" };
+            curve_figure(caption, ("shear strain γ", s.label), &none, c, &band, false)
+        })
+        .collect::<Result<_, _>>()?;
+    write_svg_and_png(path, &Stacked { panels }).map(|_| ())
+}
+
+/// Pixel height of one time-series panel.
+const PANEL_HEIGHT: u32 = 380;
+
+/// Curve figures stacked one above the other.
+struct Stacked<'a> {
+    panels: Vec<CurveFigure<'a>>,
+}
+
+impl Figure for Stacked<'_> {
+    fn size(&self) -> (u32, u32) {
+        (CURVE_FIGURE_SIZE.0, PANEL_HEIGHT * self.panels.len() as u32)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
+        let areas = root.split_evenly((self.panels.len(), 1));
+        for (panel, area) in self.panels.iter().zip(&areas) {
+            Figure::draw(panel, area)?;
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -330,6 +496,7 @@ mod tests {
                 label: "jop fit",
                 x: &cx,
                 y: &cy,
+                band: None,
             }],
             &[Band {
                 label: "ill-posed",
@@ -349,11 +516,11 @@ mod tests {
         // The PNG beside it decodes at the figure's size, has the fit line in its colour
         // (2 px wide across most of the 900 px plot) and dark text in the caption strip.
         let png = image::open(dir.join("mu.png")).unwrap().to_rgb8();
-        assert_eq!(png.dimensions(), (900, 620));
+        assert_eq!(png.dimensions(), CURVE_FIGURE_SIZE);
         let [r, g, b] = [PALETTE[0].0, PALETTE[0].1, PALETTE[0].2];
         let line_px = png.pixels().filter(|p| p.0 == [r, g, b]).count();
         assert!(line_px > 1000, "{line_px} pixels of the fit colour");
-        let caption_dark = (0..900)
+        let caption_dark = (0..CURVE_FIGURE_SIZE.0)
             .flat_map(|x| (0..40).map(move |y| (x, y)))
             .filter(|&(x, y)| png.get_pixel(x, y).0.iter().all(|&c| c < 100))
             .count();

@@ -4,6 +4,7 @@
 //! and its mesh once for every chart kind.
 
 use super::font::ensure_registered;
+use super::glyphs::GlyphFix;
 use super::PlotError;
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::types::RangedCoordf64;
@@ -38,7 +39,8 @@ pub fn write_svg_and_png(svg_path: &Path, fig: &impl Figure) -> Result<PathBuf, 
     let size = fig.size();
     render(SVGBackend::new(svg_path, size).into_drawing_area(), fig)?;
     let png_path = svg_path.with_extension("png");
-    render(BitMapBackend::new(&png_path, size).into_drawing_area(), fig)?;
+    let png = GlyphFix(BitMapBackend::new(&png_path, size));
+    render(png.into_drawing_area(), fig)?;
     Ok(png_path)
 }
 
