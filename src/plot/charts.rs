@@ -531,6 +531,128 @@ mod tests {
         std::fs::remove_dir_all(&dir).ok();
     }
 
+    /// (x, content) of every `<text>` element of an SVG file.
+    fn svg_texts(svg: &str) -> Vec<(f64, String)> {
+        svg.split("<text ")
+            .skip(1)
+            .map(|t| {
+                let x = t
+                    .split("x=\"")
+                    .nth(1)
+                    .and_then(|r| r.split('"').next())
+                    .and_then(|v| v.parse().ok())
+                    .unwrap_or(f64::NAN);
+                let body = t.split_once('>').map_or("", |b| b.1);
+                let content = body.split("</text>").next().unwrap_or("").trim();
+                (x, content.to_string())
+            })
+            .collect()
+    }
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("rheocal-plot-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    /// A fit curve over `cx` against three points in 0.01..0.1; the SVG text.
+    fn fit_svg(dir: &Path, cx: &[f64]) -> String {
+        let path = dir.join("fit.svg");
+        let cy: Vec<f64> = cx.iter().map(|x| 0.4 + 0.1 * x).collect();
+        curve_plot(
+            &path,
+            "t",
+            "I",
+            "μ",
+            &Points {
+                label: "DEM",
+                x: &[0.01, 0.03, 0.1],
+                y: &[0.401, 0.403, 0.41],
+                y_err: None,
+            },
+            &[Curve {
+                label: "jop fit",
+                x: cx,
+                y: &cy,
+                band: None,
+            }],
+            &[],
+            true,
+        )
+        .unwrap();
+        std::fs::read_to_string(&path).unwrap()
+    }
+
+    #[test]
+    fn the_legend_sits_beside_the_plot_and_curves_are_dashed_beyond_the_data() {
+        let dir = scratch("legend");
+        let red = format!(
+            "stroke=\"#{:02X}{:02X}{:02X}\"",
+            PALETTE[0].0, PALETTE[0].1, PALETTE[0].2
+        );
+        let inside = fit_svg(&dir, &[0.01, 0.02, 0.05, 0.1]);
+        assert_eq!(
+            inside.matches(&red).count(),
+            2,
+            "one solid line (and its legend sample)"
+        );
+        let beyond = fit_svg(&dir, &[0.001, 0.003, 0.01, 0.05, 0.1, 0.3, 1.0]);
+        // The solid run, the two dashed runs (several dashes each), the legend samples.
+        assert!(
+            beyond.matches(&red).count() > 6,
+            "no dashes beyond the data"
+        );
+        let strip = (CURVE_FIGURE_SIZE.0 - LEGEND_WIDTH) as f64;
+        for label in ["jop fit", "DEM", "beyond the data (extrapolated)"] {
+            let at: Vec<f64> = svg_texts(&beyond)
+                .into_iter()
+                .filter(|(_, t)| t == label)
+                .map(|(x, _)| x)
+                .collect();
+            assert!(
+                !at.is_empty() && at.iter().all(|&x| x > strip),
+                "{label} at {at:?}"
+            );
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn time_series_put_each_quantity_on_its_own_axes_with_the_imposed_level() {
+        let dir = scratch("series");
+        let path = dir.join("ts.svg");
+        let strain = [0.0, 1.0, 2.0, 3.0];
+        timeseries_plot(
+            &path,
+            "run",
+            &strain,
+            &[
+                Series {
+                    label: "μ",
+                    y: &[0.3, 0.4, 0.41, 0.4],
+                    level: None,
+                },
+                Series {
+                    label: "σyy (Pa)",
+                    y: &[900.0, 1010.0, 995.0, 1002.0],
+                    level: Some(("imposed σyy = 1000 Pa", 1000.0)),
+                },
+            ],
+            1.0,
+        )
+        .unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        let texts: Vec<String> = svg_texts(&svg).into_iter().map(|t| t.1).collect();
+        for t in ["μ", "σyy (Pa)", "imposed σyy = 1000 Pa"] {
+            assert!(texts.iter().any(|x| x == t), "{t} missing: {texts:?}");
+        }
+        // Two panels, each with its own x axis title.
+        assert_eq!(texts.iter().filter(|t| *t == "shear strain γ").count(), 2);
+        let png = image::open(dir.join("ts.png")).unwrap();
+        assert_eq!(png.height(), 2 * PANEL_HEIGHT);
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
     #[test]
     fn refuses_data_without_finite_values() {
         let p = std::env::temp_dir().join("rheocal-plot-empty.svg");
