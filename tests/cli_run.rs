@@ -111,8 +111,11 @@ fn ci_sized_dense_shear_gives_published_rheology() {
     let hash = s["scene_hash"].as_str().unwrap();
     assert_eq!(hash.len(), 16);
     let ts = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
-    assert!(ts.lines().next().unwrap().contains(hash));
-    let rows = ts.lines().count() - 2;
+    // Header first (pandas.read_csv takes line 1 as the header); provenance beside it.
+    assert!(ts.starts_with("strain,"), "{}", ts.lines().next().unwrap());
+    let meta = std::fs::read_to_string(out.join("timeseries.csv.meta.json")).unwrap();
+    assert!(meta.contains(hash), "{meta}");
+    let rows = ts.lines().count() - 1;
     assert!(
         (595..=602).contains(&rows),
         "{rows} samples for strain 6 at 0.01"

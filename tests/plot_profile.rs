@@ -56,8 +56,9 @@ fn run_writes_the_profile_figure_as_svg_and_png() {
         let n = png.pixels().filter(|p| p.0 == *c).count();
         assert!(n > 100, "panel {k}: {n} pixels of its line colour");
     }
-    for name in ["timeseries", "pressure"] {
+    // μ and φ on their own panels (380 px each, legend strip beside them); σyy alone.
+    for (name, size) in [("timeseries", (1100, 760)), ("pressure", (1100, 380))] {
         let bytes = std::fs::read(out.join(format!("{name}.png"))).unwrap();
-        assert_eq!(ihdr_size(&bytes), (900, 620), "{name}.png");
+        assert_eq!(ihdr_size(&bytes), size, "{name}.png");
     }
 }

@@ -34,6 +34,18 @@ pub fn write_meta(csv: &Path, made_by: &str, extra: Value) -> Result<PathBuf, Cl
     Ok(path)
 }
 
+/// Write `csv` (header first) and its side file holding `provenance` (the run's version,
+/// scene hash, seed and scene file, as `run::provenance` gives them).
+pub fn write_csv_with_provenance(
+    csv: &Path,
+    text: &str,
+    provenance: &str,
+    write: impl Fn(&Path, &str) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    write(csv, text)?;
+    write_meta(csv, "rheocal run", json!({ "provenance": provenance })).map(|_| ())
+}
+
 /// A CSV reader of rheocal tables: header first, `#` lines (old provenance) skipped.
 pub fn reader(flexible: bool) -> csv::ReaderBuilder {
     let mut b = csv::ReaderBuilder::new();

@@ -494,9 +494,11 @@ pub fn run_scene(
         density: p.particles.density,
     };
     let provenance = provenance(scene);
-    write_atomic(
+    super::csv_meta::write_csv_with_provenance(
         &out.join("timeseries.csv"),
-        &timeseries::to_csv(&samples, grains, &provenance),
+        &timeseries::to_csv(&samples, grains),
+        &provenance,
+        write_atomic,
     )?;
     let mut rheology = analyse(&samples, grains, p.run.steady_strain).map_err(|m| {
         CliError::failed(format!(

@@ -10,6 +10,7 @@
 //! these come from (`WallRecord`) goes into every checkpoint of the run, so that a resumed
 //! run averages the same snapshots as an uninterrupted one.
 
+use super::csv_meta::write_csv_with_provenance;
 use super::run::{put, write_atomic, Recorder};
 use super::CliError;
 use rheocal::measure::cg_kernel::Kernel;
@@ -107,8 +108,8 @@ fn recorder(scene: &Scene, lay: &WallLayout, w: &World) -> (ProfileRecorder, u64
     (ProfileRecorder::new(kernel, bin, lay, w), snapshots)
 }
 
-/// CSV text of profile rows after a `#` provenance line.
-fn profile_csv(rows: &[ProfileRow], provenance: &str) -> Result<String, CliError> {
+/// CSV text of profile rows, header first (the provenance goes to the side file).
+fn profile_csv(rows: &[ProfileRow]) -> Result<String, CliError> {
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in rows {
         w.serialize(r)
@@ -117,10 +118,7 @@ fn profile_csv(rows: &[ProfileRow], provenance: &str) -> Result<String, CliError
     let body = w
         .into_inner()
         .map_err(|e| CliError::failed(format!("cannot write a profile: {e}")))?;
-    Ok(format!(
-        "# {provenance}\n{}",
-        String::from_utf8_lossy(&body)
-    ))
+    Ok(String::from_utf8_lossy(&body).into_owned())
 }
 
 /// `DIR/profile.svg` and `.png`: vx, φ, μ and I of the steady profile against y/d.
@@ -174,9 +172,11 @@ pub fn write_outputs(
         )));
     };
     let rows = rec.gap_rows(&avg, d, rho);
-    write_atomic(
+    write_csv_with_provenance(
         &out.join("profile.csv"),
-        &profile_csv(&rows, &format!("{provenance} strain [{steady}, end)"))?,
+        &profile_csv(&rows)?,
+        &format!("{provenance} strain [{steady}, end)"),
+        write_atomic,
     )?;
     profile_figure(out, scene, &rows, d)?;
     let dir = out.join("profiles");
@@ -189,7 +189,7 @@ pub fn write_outputs(
             s.outputs
         });
     let total = samples.last().map_or(0.0, |s| s.strain);
-    let mut index = format!("# {provenance}\nfile,strain_from,strain_to,snapshots\n");
+    let mut index = "file,strain_from,strain_to,snapshots\n".to_string();
     for k in 0..outputs {
         let (a, b) = (
             total * k as f64 / outputs as f64,
@@ -198,15 +198,16 @@ pub fn write_outputs(
         let b = if k + 1 == outputs { f64::INFINITY } else { b };
         if let Some(pk) = rec.average(a, b) {
             let name = format!("profile_{k:03}.csv");
-            let text = profile_csv(
-                &rec.gap_rows(&pk, d, rho),
+            write_csv_with_provenance(
+                &dir.join(&name),
+                &profile_csv(&rec.gap_rows(&pk, d, rho))?,
                 &format!("{provenance} strain [{a}, {b})"),
+                write_atomic,
             )?;
-            write_atomic(&dir.join(&name), &text)?;
             index.push_str(&format!("{name},{a},{},{}\n", b.min(total), pk.samples));
         }
     }
-    write_atomic(&dir.join("index.csv"), &index)?;
+    write_csv_with_provenance(&dir.join("index.csv"), &index, &provenance, write_atomic)?;
     let flux: Vec<f64> = rec
         .snapshots
         .iter()
@@ -254,14 +255,16 @@ pub fn write_neighbours(
         add_histogram(&mut hist, h);
     }
     let total: u64 = hist.iter().sum();
-    let mut text = format!(
-        "# {} strain [{steady}, end)\nk,count,fraction\n",
-        super::run::provenance(scene)
-    );
+    let mut text = "k,count,fraction\n".to_string();
     for (k, c) in hist.iter().enumerate() {
         text.push_str(&format!("{k},{c},{}\n", *c as f64 / total.max(1) as f64));
     }
-    write_atomic(&out.join("small_neighbours.csv"), &text)?;
+    write_csv_with_provenance(
+        &out.join("small_neighbours.csv"),
+        &text,
+        &format!("{} strain [{steady}, end)", super::run::provenance(scene)),
+        write_atomic,
+    )?;
     m.insert("small_neighbours_mean".into(), json!(histogram_mean(&hist)));
     Ok(())
 }

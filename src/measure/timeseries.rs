@@ -3,7 +3,6 @@
 
 use super::observables::{derive, primitives, Grains};
 use crate::sim::Sample;
-use std::fmt::Write as _;
 
 /// Column names, in order.
 pub const COLUMNS: [&str; 22] = [
@@ -31,10 +30,10 @@ pub const COLUMNS: [&str; 22] = [
     "rattler_fraction",
 ];
 
-/// The CSV text of `samples`; `provenance` goes in the leading comment line.
-pub fn to_csv(samples: &[Sample], g: Grains, provenance: &str) -> String {
+/// The CSV text of `samples`, header first (the run writes its provenance beside it, in
+/// `timeseries.csv.meta.json`, so that CSV readers take the first line as the header).
+pub fn to_csv(samples: &[Sample], g: Grains) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "# {provenance}");
     out.push_str(&COLUMNS.join(","));
     out.push('\n');
     for s in samples {
@@ -88,12 +87,11 @@ mod tests {
                 diameter: 1.0,
                 density: 1.0,
             },
-            "seed 1",
         );
         let lines: Vec<&str> = csv.lines().collect();
-        assert_eq!(lines.len(), 4);
-        assert_eq!(lines[0], "# seed 1");
-        let cells: Vec<f64> = lines[2].split(',').map(|c| c.parse().unwrap()).collect();
+        assert_eq!(lines.len(), 3);
+        assert_eq!(lines[0], COLUMNS.join(","));
+        let cells: Vec<f64> = lines[1].split(',').map(|c| c.parse().unwrap()).collect();
         assert_eq!(cells.len(), COLUMNS.len());
         assert_eq!(cells[2], 0.5); // μ = 1/2
         assert_eq!(cells[18], 3.0); // Lz
