@@ -1,7 +1,7 @@
 //! Parameter checks shared by every checked constructor: each returns the value when it
 //! passes and a `LawError` naming the parameter when it does not.
 
-use crate::LawError;
+use crate::error::LawError;
 
 /// `value` must be finite.
 pub(crate) fn finite(param: &'static str, value: f64) -> Result<f64, LawError> {
@@ -94,7 +94,7 @@ macro_rules! phi_m_ctor {
     ($($t:ident),*) => {$(
         impl $t {
             /// Checked constructor: 0 < φm ≤ 1.
-            pub fn new(phi_m: f64) -> Result<Self, crate::LawError> {
+            pub fn new(phi_m: f64) -> Result<Self, crate::error::LawError> {
                 Ok($t { phi_m: crate::check::fraction("phi_m", phi_m)? })
             }
             /// φm.

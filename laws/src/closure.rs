@@ -4,7 +4,8 @@
 //! `Dsmall` and `PaMin`, OpenFOAM-muI's `pMin`/`nuMax`, Basilisk's `etamax`).
 
 use crate::check;
-use crate::{Law1, LawError};
+use crate::error::LawError;
+use crate::law::Law1;
 
 /// Default pressure floor (Pa): P is replaced by max(P, floor) when building I and η. It
 /// only keeps I finite in stress-free cells; hosts with noisy free surfaces raise it (sedFoam

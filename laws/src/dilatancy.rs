@@ -3,8 +3,8 @@
 
 use crate::check;
 use crate::edges::LARGE_ARG;
+use crate::error::LawError;
 use crate::law::law1;
-use crate::LawError;
 
 /// Φ(I) = Φmax/(1 + a I) (laws sheet §4; seed 001 eq. 18; SedFoam `MuIdila`, a = 0.31).
 ///

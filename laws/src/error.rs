@@ -1,7 +1,7 @@
 //! `LawError`: the typed error of every checked constructor and of the registry.
 //! Each message is one line that names the parameter, the rule and the value given.
 
-use std::fmt;
+mod display;
 
 /// Why a law could not be built.
 #[derive(Clone, Debug, PartialEq)]
@@ -44,41 +44,6 @@ pub enum LawError {
     },
     /// A derived quantity could not be found (e.g. no well-posed range to place I1 in).
     Underivable { param: &'static str, reason: String },
-}
-
-impl fmt::Display for LawError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            LawError::NotFinite { param, value } => {
-                write!(f, "{param} must be a finite number (got {param} = {value})")
-            }
-            LawError::TooSmall { param, value, min, strict } => {
-                let rule = if *strict { "greater than" } else { "at least" };
-                write!(f, "{param} must be {rule} {min} (got {param} = {value})")
-            }
-            LawError::TooLarge { param, value, max, strict } => {
-                let rule = if *strict { "less than" } else { "at most" };
-                write!(f, "{param} must be {rule} {max} (got {param} = {value})")
-            }
-            LawError::NotGreater { param, value, other, other_value } => write!(
-                f,
-                "{param} must be greater than {other} (got {param} = {value}, {other} = {other_value})"
-            ),
-            LawError::UnknownLaw { name } => {
-                let names: Vec<&str> = crate::registry::laws().iter().map(|s| s.name).collect();
-                write!(f, "unknown law '{name}'; valid laws: {}", names.join(", "))
-            }
-            LawError::WrongParamCount { law, expected, got } => {
-                write!(f, "law {law} takes {expected} parameter values (got {got})")
-            }
-            LawError::MissingParam { law, param } => {
-                write!(f, "law {law} needs parameter {param} (it has no default)")
-            }
-            LawError::Underivable { param, reason } => {
-                write!(f, "{param} could not be derived: {reason}")
-            }
-        }
-    }
 }
 
 impl std::error::Error for LawError {}

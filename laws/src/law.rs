@@ -51,7 +51,7 @@ pub trait Law2 {
 /// Implements `Law1` by forwarding to the inherent `eval`/`deriv` of each type.
 macro_rules! law1 {
     ($($t:ty),* $(,)?) => {$(
-        impl $crate::Law1 for $t {
+        impl $crate::law::Law1 for $t {
             #[inline]
             fn eval(&self, x: f64) -> f64 { <$t>::eval(self, x) }
             #[inline]
@@ -63,7 +63,7 @@ macro_rules! law1 {
 /// Implements `Law2` by forwarding to the inherent `eval`/`deriv`/`deriv_y` of each type.
 macro_rules! law2 {
     ($($t:ty),* $(,)?) => {$(
-        impl $crate::Law2 for $t {
+        impl $crate::law::Law2 for $t {
             #[inline]
             fn eval(&self, x: f64, y: f64) -> f64 { <$t>::eval(self, x, y) }
             #[inline]

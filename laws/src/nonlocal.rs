@@ -5,9 +5,9 @@
 
 use crate::check;
 use crate::edges::{LARGE_ARG, SUBNORMAL_FLOOR};
+use crate::error::LawError;
 use crate::law::{law1, law2};
 use crate::mu_i::Jop;
-use crate::LawError;
 
 /// Default exponent p of μ(I, Θ) = μ_loc(I)(Θ_loc(I)/Θ)^p: 1/6, as seed 001 eq. 41 writes
 /// it. [UNCONFIRMED] (sheet §8.2): a third-party Basilisk code citing Kim & Kamrin uses 1/8,

@@ -115,7 +115,7 @@ pub struct InertialNumber {
 
 impl InertialNumber {
     /// Checked constructor: d > 0, ρs > 0.
-    pub fn new(d: f64, rho_s: f64) -> Result<Self, crate::LawError> {
+    pub fn new(d: f64, rho_s: f64) -> Result<Self, crate::error::LawError> {
         Ok(InertialNumber {
             d: crate::check::positive("d", d)?,
             rho_s: crate::check::positive("rho_s", rho_s)?,
@@ -155,7 +155,7 @@ pub struct ViscousNumber {
 
 impl ViscousNumber {
     /// Checked constructor: ηf > 0.
-    pub fn new(eta_f: f64) -> Result<Self, crate::LawError> {
+    pub fn new(eta_f: f64) -> Result<Self, crate::error::LawError> {
         Ok(ViscousNumber {
             eta_f: crate::check::positive("eta_f", eta_f)?,
         })
@@ -194,7 +194,7 @@ pub struct ThetaNumber {
 
 impl ThetaNumber {
     /// Checked constructor: ρs > 0.
-    pub fn new(rho_s: f64) -> Result<Self, crate::LawError> {
+    pub fn new(rho_s: f64) -> Result<Self, crate::error::LawError> {
         Ok(ThetaNumber {
             rho_s: crate::check::positive("rho_s", rho_s)?,
         })
@@ -235,7 +235,7 @@ pub struct StokesNumber {
 
 impl StokesNumber {
     /// Checked constructor: ρs, d, ηf > 0.
-    pub fn new(rho_s: f64, d: f64, eta_f: f64) -> Result<Self, crate::LawError> {
+    pub fn new(rho_s: f64, d: f64, eta_f: f64) -> Result<Self, crate::error::LawError> {
         use crate::check::positive;
         Ok(StokesNumber {
             rho_s: positive("rho_s", rho_s)?,
@@ -272,7 +272,7 @@ pub struct CohesionNumber {
 
 impl CohesionNumber {
     /// Checked constructor: d > 0.
-    pub fn new(d: f64) -> Result<Self, crate::LawError> {
+    pub fn new(d: f64) -> Result<Self, crate::error::LawError> {
         Ok(CohesionNumber {
             d: crate::check::positive("d", d)?,
         })

@@ -9,9 +9,9 @@
 
 use crate::check;
 use crate::dilatancy::PhiHyperbolic;
+use crate::error::LawError;
 use crate::law::law2;
 use crate::mu_i::Jop;
-use crate::LawError;
 
 /// Default α of μ_eff(I, Pg*): 1, Terzaghi's effective stress (sheet §7 sanity note).
 pub const DEFAULT_ALPHA_PG: f64 = 1.0;
@@ -216,8 +216,8 @@ law2!(MuEffPg, MuEffPs, DilatancyAngle);
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::law::Law2;
     use crate::testutil::{assert_central_difference, assert_rel};
-    use crate::Law2;
 
     fn jop() -> Jop {
         Jop::new(0.355, 1.04, 0.289).unwrap()

@@ -11,12 +11,13 @@ mod specs_suspension;
 
 use crate::dilatancy::{BoyerPhi, PhiHyperbolic, PhiLinear};
 use crate::drag::{Beetstra, DiFelice, Gidaspow, GidaspowBlend, StokesDrag};
+use crate::error::LawError;
+use crate::law::{Law1, Law2};
 use crate::mu_i::{BarkerGrayClassical, BarkerGrayHm, HolyoakeMcElwaine, Jop};
 use crate::nonlocal::{CooperativityLength, KimKamrin, NgfFluidity};
 use crate::numbers::{CohesionNumber, InertialNumber, StokesNumber, ThetaNumber, ViscousNumber};
 use crate::pore_pressure::{DilatancyAngle, MuEffPg, MuEffPs};
 use crate::suspension::*;
-use crate::{Law1, Law2, LawError};
 
 /// One parameter of a law.
 #[derive(Clone, Copy, Debug, PartialEq)]

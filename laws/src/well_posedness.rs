@@ -2,7 +2,7 @@
 //! 2015; Barker & Gray 2017 eq. 3.9): the criterion C(I), and the ranges of I where a law
 //! is ill-posed.
 
-use crate::Law1;
+use crate::law::Law1;
 
 /// Grid density used by `ill_posed_ranges` to find sign changes of C(I) before bisecting
 /// them; a well- or ill-posed window narrower than ~1/64 of a decade can be missed.
@@ -123,7 +123,7 @@ mod tests {
 
     #[test]
     fn bad_intervals_give_no_ranges() {
-        let law = crate::mu_i::Jop::new(0.38, 0.64, 0.28).unwrap();
+        let law = crate::mu_i::jop::Jop::new(0.38, 0.64, 0.28).unwrap();
         assert!(ill_posed_ranges(&law, 0.0, 1.0).is_empty());
         assert!(ill_posed_ranges(&law, 1.0, 0.5).is_empty());
         assert!(ill_posed_ranges(&law, 1e-3, f64::INFINITY).is_empty());

@@ -1,9 +1,9 @@
 //! The generic C handle: `RheocalLaw`, filled by `rheocal_law_build` from a registry name,
 //! and its pointwise and batch evaluation, arity and the list of law names.
 
-use super::{
-    batch, code, write_message, write_point, RHEOCAL_ERR_ARITY, RHEOCAL_ERR_BAD_HANDLE,
-    RHEOCAL_ERR_NULL, RHEOCAL_OK,
+use super::raw::{batch, write_message, write_point};
+use super::status::{
+    code, RHEOCAL_ERR_ARITY, RHEOCAL_ERR_BAD_HANDLE, RHEOCAL_ERR_NULL, RHEOCAL_OK,
 };
 use crate::registry::{laws, AnyLaw, C_NAMES};
 use std::ffi::{c_char, c_int, CStr};
@@ -182,7 +182,7 @@ pub extern "C" fn rheocal_law_name(k: usize) -> *const c_char {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::capi::RHEOCAL_ERR_PARAM;
+    use crate::capi::status::RHEOCAL_ERR_PARAM;
     use crate::mu_i::Jop;
 
     #[test]

@@ -1,10 +1,11 @@
 //! The C ABI of the μ(I) laws: `rheocal_{jop,hm,barker,barker_hm}_*` init, value,
 //! derivative, batch, viscosity-closure and stress functions, and the regularisation.
 
-use super::{batch1, code, store, value_or_nan, RHEOCAL_ERR_DOMAIN, RHEOCAL_ERR_NULL, RHEOCAL_OK};
+use super::raw::{batch1, store, value_or_nan};
+use super::status::{code, RHEOCAL_ERR_DOMAIN, RHEOCAL_ERR_NULL, RHEOCAL_OK};
 use crate::closure::{Closure, Regularisation, ViscosityClosure};
+use crate::law::Law1;
 use crate::mu_i::{BarkerGray, BarkerGrayClassical, BarkerGrayHm, HolyoakeMcElwaine, Jop};
-use crate::Law1;
 use std::ffi::c_int;
 
 /// Builds the closure of `law` and runs `f` on it (which writes its outputs and returns η):

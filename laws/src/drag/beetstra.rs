@@ -59,7 +59,7 @@ impl Beetstra {
     }
 }
 
-super::parts_law2!(Beetstra);
+super::fluid::parts_law2!(Beetstra);
 
 #[cfg(test)]
 mod tests {

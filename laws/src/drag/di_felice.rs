@@ -1,7 +1,6 @@
 //! The Di Felice (1994, Int. J. Multiphase Flow 20, 153) drag force on one particle.
 
-use super::{fluid_law, parts_law2};
-use super::{in_domain, Fluid};
+use super::fluid::{fluid_law, in_domain, parts_law2, Fluid};
 
 /// Dallavalle's C_D = (a + b/√Re)²: a = 0.63 (the Newton-regime part) ...
 const DALLAVALLE_A: f64 = 0.63;
@@ -79,7 +78,7 @@ parts_law2!(DiFelice);
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::drag::StokesDrag;
+    use crate::drag::stokes::StokesDrag;
     use crate::testutil::{assert_central_difference, assert_rel};
 
     #[test]

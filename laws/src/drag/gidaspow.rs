@@ -1,9 +1,8 @@
 //! The Gidaspow (1994) drag, Ergun below εf = 0.8 and Wen–Yu above, with its sharp switch
 //! and the blended variant of Lathouwers & Bellan (2000) (MFIX `GIDASPOW_BLEND`).
 
+use super::fluid::{fluid_law, in_domain, parts_law2, Fluid};
 use super::stokes::cd_re;
-use super::{fluid_law, parts_law2};
-use super::{in_domain, Fluid};
 
 /// Voidage at which Gidaspow switches from Ergun (εf ≤ 0.8) to Wen–Yu (εf > 0.8). The two
 /// branches do not meet there: β jumps by a Re-dependent factor (1.43 for the sheet's air
@@ -112,8 +111,8 @@ parts_law2!(Gidaspow, GidaspowBlend);
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::law::Law2;
     use crate::testutil::{assert_central_difference, assert_rel};
-    use crate::Law2;
 
     fn air() -> (Gidaspow, GidaspowBlend) {
         (

@@ -2,8 +2,8 @@
 //! drag coefficient the Wen–Yu correlation uses.
 
 use crate::check;
+use crate::error::LawError;
 use crate::law::law1;
-use crate::LawError;
 
 /// Reynolds number above which Schiller–Naumann's C_D is the Newton-regime constant 0.44.
 pub const SCHILLER_NAUMANN_RE_MAX: f64 = 1000.0;

@@ -2,11 +2,13 @@
 //! μ = sqrt(α/ln(A/I)) that is well-posed, joined continuously at I1^N to an upper branch
 //! (classical Jop, or Holyoake–McElwaine as in seed 001 eqs. 19–21).
 
+use super::holyoake::HolyoakeMcElwaine;
+use super::jop::Jop;
 use crate::check;
 use crate::edges::{LARGE_ARG, SUBNORMAL_FLOOR};
-use crate::mu_i::{HolyoakeMcElwaine, Jop};
+use crate::error::LawError;
+use crate::law::Law1;
 use crate::well_posedness;
-use crate::{Law1, LawError};
 
 /// Default α of the low-I branch: 1.9 (OpenFOAM-muI tutorial, laws sheet §3.2). The branch
 /// is well-posed for μ → 0 only if α < 2.

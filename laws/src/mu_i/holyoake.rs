@@ -2,8 +2,8 @@
 
 use crate::check;
 use crate::edges::LARGE_ARG;
+use crate::error::LawError;
 use crate::law::law1;
-use crate::LawError;
 
 /// μ(I) = (μs I0 + μd I + μ∞ I²)/(I0 + I) (laws sheet §2; Holyoake & McElwaine 2012 JFM
 /// 710, 35; Barker & Gray 2017 eq. 6.3; seed 001 eq. 19).
@@ -117,7 +117,7 @@ law1!(HolyoakeMcElwaine);
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mu_i::Jop;
+    use crate::mu_i::jop::Jop;
     use crate::testutil::{assert_central_difference, assert_rel};
 
     fn set_a() -> HolyoakeMcElwaine {

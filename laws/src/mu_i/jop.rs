@@ -2,8 +2,8 @@
 
 use crate::check;
 use crate::edges::LARGE_ARG;
+use crate::error::LawError;
 use crate::law::law1;
-use crate::LawError;
 
 /// μ(I) = μs + (μ2 − μs)/(1 + I0/I) (laws sheet §1; Jop et al. 2006 Nature 441, 727).
 ///

@@ -7,7 +7,7 @@
 
 mod barker;
 mod holyoake;
-mod jop;
+pub(crate) mod jop;
 
 pub use barker::{
     BarkerGray, BarkerGrayClassical, BarkerGrayHm, UpperBranch, DEFAULT_ALPHA, I1_SEARCH_MIN,

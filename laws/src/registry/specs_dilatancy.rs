@@ -2,7 +2,7 @@
 
 use super::{required, LawSpec, Registered};
 use crate::dilatancy::{BoyerPhi, PhiHyperbolic, PhiLinear};
-use crate::LawError;
+use crate::error::LawError;
 
 const INF: f64 = f64::INFINITY;
 

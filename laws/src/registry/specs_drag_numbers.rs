@@ -4,8 +4,8 @@
 
 use super::{required, LawSpec, ParamSpec, Registered};
 use crate::drag::{Beetstra, DiFelice, Gidaspow, GidaspowBlend, StokesDrag};
+use crate::error::LawError;
 use crate::numbers::{CohesionNumber, InertialNumber, StokesNumber, ThetaNumber, ViscousNumber};
-use crate::LawError;
 
 const INF: f64 = f64::INFINITY;
 const ETA_F: ParamSpec = required(

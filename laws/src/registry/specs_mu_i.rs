@@ -1,8 +1,8 @@
 //! Registry entries of the μ(I) family: jop, hm, barker, barker-hm.
 
 use super::{optional, optional_param, required, LawSpec, ParamSpec, Registered};
+use crate::error::LawError;
 use crate::mu_i::{BarkerGray, BarkerGrayClassical, BarkerGrayHm, HolyoakeMcElwaine, Jop};
-use crate::LawError;
 
 const INF: f64 = f64::INFINITY;
 

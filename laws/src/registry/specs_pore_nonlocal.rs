@@ -3,10 +3,10 @@
 
 use super::{optional_param, required, LawSpec, ParamSpec, Registered};
 use crate::dilatancy::PhiHyperbolic;
+use crate::error::LawError;
 use crate::mu_i::Jop;
 use crate::nonlocal::{CooperativityLength, KimKamrin, NgfFluidity, DEFAULT_KIM_KAMRIN_P};
 use crate::pore_pressure::{DilatancyAngle, MuEffPg, MuEffPs, DEFAULT_ALPHA_PG};
-use crate::LawError;
 
 const INF: f64 = f64::INFINITY;
 const MU_S: ParamSpec = required(

@@ -3,8 +3,8 @@
 //! morris-boulay-n, breard-eta-s.
 
 use super::{optional_param, required, LawSpec, ParamSpec, Registered};
+use crate::error::LawError;
 use crate::suspension::*;
-use crate::LawError;
 
 const INF: f64 = f64::INFINITY;
 const MU_1: ParamSpec = required(

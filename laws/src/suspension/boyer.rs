@@ -1,12 +1,12 @@
 //! The Boyer, Guazzelli & Pouliquen (2011, PRL 107, 188301) suspension rheology: the
 //! friction μ(Iv) and the relative viscosities η_s(φ), η_n(φ) and its hydrodynamic part.
 
-use super::{below_jamming, jamming_ratio, on_ratio};
+use super::jamming::{below_jamming, jamming_ratio, on_ratio};
 use crate::check;
 use crate::edges::LARGE_ARG;
+use crate::error::LawError;
 use crate::law::law1;
 use crate::solve::invert_increasing;
-use crate::LawError;
 
 /// Checks shared by the Boyer laws: 0 ≤ μ1 < μ2, I0 > 0, 0 < φm ≤ 1.
 fn checked(mu_1: f64, mu_2: f64, i0: f64, phi_m: f64) -> Result<[f64; 4], LawError> {

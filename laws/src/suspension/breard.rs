@@ -10,10 +10,10 @@
 //! at St = 1. I(φ) = (φm − φ)/(aφ) inverts the dilatancy law Φ(I) = φm/(1 + aI) (eq. 33)
 //! and μc(φ) = μ1 + (μ2 − μ1)/(1 + I0/I(φ)) (eq. 35).
 
-use super::{below_jamming, jamming_ratio};
+use super::jamming::{below_jamming, jamming_ratio};
 use crate::check;
+use crate::error::LawError;
 use crate::law::law2;
-use crate::LawError;
 
 /// η_s(φ, St) = St μc(φ) a² (φ/(φm − φ))² + 1 + (5/2)φm φ/(φm − φ) (seed 001 eq. 34b made
 /// consistent, see module doc): τ/(ηf γ̇).
@@ -102,7 +102,7 @@ mod tests {
     use super::*;
     use crate::dilatancy::PhiHyperbolic;
     use crate::mu_i::Jop;
-    use crate::suspension::BoyerHydro;
+    use crate::suspension::boyer::BoyerHydro;
     use crate::testutil::{assert_central_difference, assert_rel};
 
     fn seed() -> BreardEtaS {

@@ -1,11 +1,11 @@
 //! Relative-viscosity laws η_r(φ) = η/ηf of suspensions: Einstein, Krieger–Dougherty,
 //! Maron–Pierce, Zarraga–Hill–Leighton, Morris–Boulay (shear and normal).
 
-use super::{below_jamming, on_ratio};
+use super::jamming::{below_jamming, on_ratio};
 use crate::check;
+use crate::error::LawError;
 use crate::law::law1;
 use crate::solve::invert_increasing;
-use crate::LawError;
 
 /// Einstein's intrinsic viscosity of rigid spheres, [η] = 5/2 (sheet §6).
 pub const EINSTEIN_INTRINSIC: f64 = 2.5;
@@ -273,8 +273,8 @@ crate::check::phi_m_ctor!(MaronPierce, Zarraga);
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::law::Law1;
     use crate::testutil::{assert_central_difference, assert_rel};
-    use crate::Law1;
 
     fn all() -> Vec<Box<dyn Law1>> {
         vec![
