@@ -3,7 +3,7 @@
 //! provenance line there became the column names). Older rheocal CSVs that begin with a
 //! `#` line are still read: every reader skips `#` lines.
 
-use super::run::GIT_COMMIT;
+use super::run_files::GIT_COMMIT;
 use super::CliError;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};

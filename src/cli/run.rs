@@ -12,7 +12,7 @@
 //! bars on a terminal, plain lines otherwise.
 
 use super::progress::{Progress, StrainBar};
-use super::run_files::{provenance, put, write_atomic};
+use super::run_files::{provenance, put, write_atomic, GIT_COMMIT};
 use super::run_snapshots;
 use super::run_walls::{WallRecord, WallSink};
 use super::CliError;
@@ -54,9 +54,6 @@ pub struct Args {
 
 /// The checkpoint file in a run's output folder.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
-
-/// The git commit of the build (`build.rs`; `None` outside a git checkout).
-pub const GIT_COMMIT: Option<&str> = option_env!("RHEOCAL_GIT_COMMIT");
 
 /// Engine errors: refused parameters are bad input (exit 2), the rest a failed run (exit 1).
 pub fn sim_error(e: SimError) -> CliError {

@@ -9,7 +9,10 @@ use rheocal::scene::Scene;
 use serde_json::{json, Map, Value};
 use std::path::Path;
 
-/// Write `text` to `path` atomically: a temporary file in the same folder, then rename.
+/// The git commit of the build (`build.rs`; `None` outside a git checkout).
+pub const GIT_COMMIT: Option<&str> = option_env!("RHEOCAL_GIT_COMMIT");
+
+/// Write `text` to `path` atomically (`rheocal::files::write_atomic`).
 pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
     rheocal::files::write_atomic(path, text.as_bytes()).map_err(CliError::failed)
 }

@@ -5,9 +5,9 @@
 //! (extrapolation); a curve may carry its uncertainty band. The time series puts each
 //! quantity on its own axes, with an imposed level (the imposed pressure) drawn in.
 
+use super::error::PlotError;
 use super::figure::{err, on_axes, write_svg_and_png, Axes, Chart, Figure, OnAxes, XAxis};
 use super::legend::{draw_legend, Mark, LEGEND_WIDTH};
-use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;

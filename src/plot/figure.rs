@@ -3,9 +3,9 @@
 //! backend, text by the embedded font); [`on_axes`] builds a chart's linear or log x axes
 //! and its mesh once for every chart kind.
 
+use super::error::PlotError;
 use super::font::ensure_registered;
 use super::glyphs::GlyphFix;
-use super::PlotError;
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;

@@ -2,7 +2,7 @@
 //! `dejavu` crate), registered from embedded bytes with plotters' ab_glyph renderer as the
 //! `sans-serif` family, so PNG text needs no fontconfig or freetype on the machine.
 
-use super::PlotError;
+use super::error::PlotError;
 use plotters::style::{register_font, FontStyle};
 use std::sync::OnceLock;
 

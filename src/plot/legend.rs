@@ -1,8 +1,8 @@
 //! The legend of a chart, drawn in a strip of its own to the right of the plotting area,
 //! so that no entry ever covers a data point or a curve.
 
+use super::error::PlotError;
 use super::figure::err;
-use super::PlotError;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;

@@ -6,6 +6,7 @@
 //! `glyphs`).
 
 mod charts;
+mod error;
 mod figure;
 mod font;
 mod glyphs;
@@ -13,17 +14,6 @@ mod legend;
 mod profile;
 
 pub use charts::{curve_plot, residual_plot, timeseries_plot, Band, Curve, Points, Series};
+pub use error::PlotError;
 pub use figure::{write_svg_and_png, Figure};
 pub use profile::{profile_plot, Panel};
-
-/// A plot could not be written.
-#[derive(Debug)]
-pub struct PlotError(pub String);
-
-impl std::fmt::Display for PlotError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "plot: {}", self.0)
-    }
-}
-
-impl std::error::Error for PlotError {}

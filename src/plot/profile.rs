@@ -4,8 +4,8 @@
 //! more gets a log axis (I under gravity spans decades).
 
 use super::charts::{finite_range, padded, LOG_AXIS_PAD, PALETTE};
+use super::error::PlotError;
 use super::figure::{err, on_axes, write_svg_and_png, Axes, Chart, Figure, OnAxes, XAxis};
-use super::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
