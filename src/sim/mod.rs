@@ -2,9 +2,9 @@
 //! importing only the rooms before it in this list (`docs/ARCHITECTURE.md` has the map):
 //!
 //! - `base`: vectors, rng, errors, samples, parameters and their checks and fingerprints;
-//! - `state`: the world, the cell, packings, insertion;
-//! - `neighbour`: the pair list and its linked cells, the level grids;
+//! - `state`: the world, the cell, packings, insertion, the wall lattice;
 //! - `contact`: the composed contact laws (normal, tangential, rolling, cohesion, mixtures);
+//! - `neighbour`: the pair list and its linked cells, the level grids;
 //! - `control`: the barostat and the wall drive;
 //! - `step`: the pipeline of one step, the contact pass, loads, integration, time step,
 //!   blow-up guard, and the `coupling::Coupling` plug;

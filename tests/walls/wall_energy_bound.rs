@@ -33,7 +33,7 @@ size_xz = [6.0, 6.0]
 wall_velocity = {WALL_SPEED}
 pressure = {PRESSURE}
 [run]
-strain = 0.1
+strain = 1.0
 sample_strain = 0.02
 seed = 7
 threads = 1

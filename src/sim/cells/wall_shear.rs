@@ -23,15 +23,14 @@ use crate::sim::base::error::SimError;
 use crate::sim::base::params::{WallDrive, WallLoad, WallShearParams};
 use crate::sim::base::sample::{PrepReport, Sample};
 use crate::sim::cells::wall_fluctuations::fluctuations;
-use crate::sim::control::wall_drive::{
-    WallControl, WallLayout, WallNormal, WallRun, WallSums, WALL_SPEED_CAP,
-};
+use crate::sim::control::wall_drive::{WallControl, WallNormal, WallRun, WallSums, WALL_SPEED_CAP};
 use crate::sim::engine::prepare_limits::{
     PREP_CHECK_STEPS, PREP_KE_TOL, PREP_MAX_INERTIAL_TIMES, PREP_RELAX_COLLISION_TIMES,
     PREP_VOLUME_RATE,
 };
 use crate::sim::engine::shear_drive::{ShearDrive, ShearPlan};
 use crate::sim::engine::simulation::Simulation;
+use crate::sim::state::wall_lattice::WallLayout;
 use crate::sim::state::world::World;
 use crate::sim::step::blowup::EnergyGuard;
 use crate::sim::step::pipeline::Control;

@@ -6,16 +6,16 @@
 //! ~1 kHz in the instantaneous layer stress), but its force averaged over any interval of
 //! many periods is P A to within M ΔV/T: the wall figures are interval means, and the
 //! profiles average several snapshots per sample for the same reason. M is the wall's total
-//! mass, F the contact force of the grains on it, A = Lx Lz. Also where the walls are
-//! (`WallLayout`) and the shear phase's own state (`WallRun`). (The geometry is
+//! mass, F the contact force of the grains on it, A = Lx Lz. Also the shear phase's own
+//! state (`WallRun`). (The geometry is
 //! `wall_lattice`.)
 
 use crate::sim::base::error::SimError;
 use crate::sim::base::params::WallDrive;
 use crate::sim::base::vec3::*;
 use crate::sim::control::barostat::PREP_GAS_FRACTION;
+use crate::sim::state::wall_lattice::WallLayout;
 use crate::sim::state::world::{World, GRAIN, TOP_WALL};
-use crate::sim::step::loads::ParticleLoads;
 
 /// Under a normal load the top wall's y speed is capped at this × √(P/ρs) (a wall falling
 /// freely onto a loose fill would hit it at several √(P/ρs) and overlap the grains deeply).
@@ -23,25 +23,6 @@ pub const WALL_SPEED_CAP: f64 = 0.1;
 /// The run stops with an error if the wall-to-wall span comes closer than this many wall
 /// diameters to Ly/2 (the minimum image would start to pair particles across the band).
 pub const MIN_HALF_CELL_MARGIN_DIAMETERS: f64 = 1.0;
-
-/// Where the walls are.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct WallLayout {
-    /// Centre plane of the bottom wall, m.
-    pub bottom_y: f64,
-    /// Wall particle diameter, m.
-    pub diameter: f64,
-    /// Wall particles per wall.
-    pub per_wall: usize,
-    /// Area A = Lx Lz of a wall, m².
-    pub area: f64,
-    /// Total mass of the top wall, kg.
-    pub top_mass: f64,
-    /// Edges Lx, Lz (whole wall lattices), m.
-    pub size_xz: [f64; 2],
-    /// Total mass of the grains, kg.
-    pub grain_mass: f64,
-}
 
 /// How the top wall moves in y during a stage of the run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,11 +46,11 @@ pub struct WallControl {
 }
 
 /// Contact forces on the bottom and the top wall at the last force evaluation, N.
-pub fn wall_forces(w: &World, loads: &ParticleLoads) -> [V3; 2] {
+pub fn wall_forces(w: &World, force: &[V3]) -> [V3; 2] {
     let mut f = [[0.0; 3]; 2];
     for (i, &k) in w.kind.iter().enumerate() {
         if k != GRAIN {
-            let fi = loads.force[i];
+            let fi = force[i];
             let slot = usize::from(k == TOP_WALL);
             f[slot] = add(f[slot], fi);
         }
@@ -83,10 +64,10 @@ pub fn wall_forces(w: &World, loads: &ParticleLoads) -> [V3; 2] {
 pub fn drive_top_wall(
     ctl: &WallControl,
     w: &mut World,
-    loads: &ParticleLoads,
+    force: &[V3],
     dt: f64,
 ) -> Result<[V3; 2], SimError> {
-    let f = wall_forces(w, loads);
+    let f = wall_forces(w, force);
     let ly = w.cell.l[1];
     let Some(m) = w.walls.as_mut() else {
         return Ok(f);

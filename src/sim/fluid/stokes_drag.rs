@@ -38,10 +38,13 @@ pub struct StokesDrag {
 }
 
 impl StokesDrag {
-    /// Translational resistance 3π η_f d, kg/s (Stokes' law, F = 3π η_f d U).
+    /// Translational resistance 3π η_f d, kg/s: the slope dF/dU of the laws crate's Stokes
+    /// law F = 3π η_f d U (`rheocal_laws::drag::StokesDrag`; NaN for η_f ≤ 0 or d ≤ 0, which
+    /// the scene check and the world refuse earlier).
     #[inline(always)]
     pub fn force_resistance(&self, d: f64) -> f64 {
-        3.0 * PI * self.viscosity * d
+        rheocal_laws::drag::StokesDrag::new(self.viscosity, d)
+            .map_or(f64::NAN, |law| law.deriv(0.0))
     }
 
     /// Rotational resistance π η_f d³ = 8π η_f R³, N·m·s (Stokes torque on a sphere).

@@ -1,7 +1,7 @@
 //! The serialisable state of a run: the world (`world`: positions, velocities, radii,
 //! kinds), the Lees–Edwards cell (`cell`), saved packings (`packing`), the random insertion
-//! that builds a world (`insert`, `wall_lattice` for the wall cell), and the contact
-//! network's backbone (`rattlers`).
+//! that builds a world (`insert`; `wall_lattice` for the wall cell, with its `WallLayout`),
+//! and the contact network's backbone (`rattlers`).
 //!
 //! May import: `base`.
 

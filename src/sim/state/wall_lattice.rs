@@ -15,12 +15,30 @@ use crate::sim::base::error::SimError;
 use crate::sim::base::params::{SimParams, WallShearParams};
 use crate::sim::base::rng::Rng;
 use crate::sim::base::vec3::*;
-use crate::sim::control::wall_drive::WallLayout;
 use crate::sim::state::cell::LeesEdwardsCell;
 use crate::sim::state::insert::{
     draw_radii, has_species_densities, place_between, INSERT_SOLID_FRACTION,
 };
 use crate::sim::state::world::{WallMotion, World, BOTTOM_WALL, GRAIN, TOP_WALL};
+
+/// Where the walls are.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct WallLayout {
+    /// Centre plane of the bottom wall, m.
+    pub bottom_y: f64,
+    /// Wall particle diameter, m.
+    pub diameter: f64,
+    /// Wall particles per wall.
+    pub per_wall: usize,
+    /// Area A = Lx Lz of a wall, m².
+    pub area: f64,
+    /// Total mass of the top wall, kg.
+    pub top_mass: f64,
+    /// Edges Lx, Lz (whole wall lattices), m.
+    pub size_xz: [f64; 2],
+    /// Total mass of the grains, kg.
+    pub grain_mass: f64,
+}
 
 /// The cell height is this × the initial wall-to-wall span (centre plane to centre plane),
 /// plus `WALL_BAND_DIAMETERS` wall diameters: a minimum image then never crosses the band.

@@ -298,7 +298,7 @@ impl Pipeline {
         self.ensure_forces(forces, w, dt)?;
         let t0 = Instant::now();
         if let Control::Walls(ctl) = control {
-            let f = drive_top_wall(ctl, w, &self.loads, dt)?;
+            let f = drive_top_wall(ctl, w, &self.loads.force, dt)?;
             let v = w.walls.map_or([0.0; 3], |m| m.top_velocity);
             self.wall_sums.add(f, v, dt);
         }
