@@ -227,12 +227,6 @@ impl<'a> ChunkTargets<'a> {
     }
 }
 
-/// Species index of particle i (0 when the world carries none, e.g. an old packing).
-#[inline(always)]
-fn species_of(w: &World, i: usize) -> u8 {
-    w.species.get(i).copied().unwrap_or(0)
-}
-
 /// Where one chunk's rows put their loads: the totals of rows `first..first + force.len()`
 /// and the reactions on the second members.
 struct RowLoads<'a> {
@@ -375,7 +369,9 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             && vel.len() == n_particles
             && vel_pred.len() == n_particles
             && omega.len() == n_particles
+            && w.species.len() == n_particles
     );
+    let species_of = &w.species[..];
     // The reactions are written into the list's spare capacity (one slot per pair of the
     // chunk at most, so the loop needs no growth check); it only grows after a list build.
     let list = &mut out.reactions.items;
@@ -448,7 +444,8 @@ fn chunk<L: ContactLaw, const FULL: bool>(
             // Species only matter to a cohesive law or a mixture (a single-material dry
             // kernel never reads them).
             let species = if L::COHESIVE || L::SPECIES {
-                [species_of(w, i), species_of(w, j)]
+                // SAFETY: i, j < n_particles = species_of.len() (asserted above).
+                unsafe { [*species_of.get_unchecked(i), *species_of.get_unchecked(j)] }
             } else {
                 [0, 0]
             };
