@@ -233,7 +233,14 @@ pub fn write_outputs(
         put(m, "bottom_normal_stress", f.bottom_normal_stress);
         put(m, "gap", f.gap);
         put(m, "nominal_shear_rate", f.nominal_shear_rate);
+        put(m, "phi_bulk", f.phi_bulk);
     }
+    m.insert(
+        "phi_definition".into(),
+        json!(format!(
+            "phi of a wall cell is the solid volume of all grains over the gap between the inner wall surfaces (grains sitting in the walls' crevices included); phi_bulk is that of the bulk band of shear_rate (more than {BULK_EXCLUSION_DIAMETERS} mean diameters from both surfaces, exact sphere-slab volumes), the phi that goes with shear_rate and I; profile.csv's phi is a kernel density whose rows stop at the inner surfaces, so it reads low within about a kernel width of a wall, where part of the grains' volume lies past the surface, and agrees with phi_bulk in the interior"
+        )),
+    );
     m.insert(
         "shear_rate_definition".into(),
         json!(format!(

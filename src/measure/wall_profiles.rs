@@ -134,6 +134,8 @@ pub struct WallFigures {
     pub gap: Estimate,
     /// U_wall/gap, wall slip included, 1/s.
     pub nominal_shear_rate: Estimate,
+    /// φ of the bulk band (`Sample::bulk_solid_fraction`).
+    pub phi_bulk: Estimate,
 }
 
 /// Block-averaged wall figures over the samples at strain ≥ `steady_strain`; `flux[k]` is
@@ -144,7 +146,7 @@ pub fn wall_figures(
     steady_strain: f64,
     area: f64,
 ) -> Option<WallFigures> {
-    let rows: Vec<[f64; 7]> = samples
+    let rows: Vec<[f64; 8]> = samples
         .iter()
         .zip(flux)
         .filter(|(s, _)| s.strain >= steady_strain)
@@ -157,13 +159,14 @@ pub fn wall_figures(
                 *f,
                 s.gap,
                 s.nominal_shear_rate,
+                s.bulk_solid_fraction,
             ]
         })
         .collect();
     if rows.len() < 2 {
         return None;
     }
-    let tau = (0..7)
+    let tau = (0..8)
         .map(|k| integrated_autocorr_time(&rows.iter().map(|r| r[k]).collect::<Vec<_>>()).tau_int)
         .fold(0.5, f64::max);
     let blocks = block_means(&rows, choose_blocking(rows.len(), tau));
@@ -182,5 +185,6 @@ pub fn wall_figures(
         granular_flux: est(4),
         gap: est(5),
         nominal_shear_rate: est(6),
+        phi_bulk: est(7),
     })
 }

@@ -21,6 +21,9 @@ const INTERIOR_DIAMETERS: f64 = 2.0;
 /// the slope of the kernel-smoothed, time-averaged profile over the interior rows: two
 /// estimators of one slope, which differ by the kernel's smoothing and the band edges.
 const BULK_RATE_TOLERANCE: f64 = 0.05;
+/// The interior profile rows' φ (kernel density, bin and time averaged) against the exact
+/// sphere–slab φ of the same band: the kernel's smoothing of the layering near the band edges.
+const BULK_PHI_TOLERANCE: f64 = 0.03;
 /// Diameter of the test grains (`common::grains`), m.
 const D: f64 = 1.0e-3;
 /// μ(I) of the same grains (friction 0.5, polydispersity 0.1, κ = 1e4, e = 0.5) measured in
@@ -53,6 +56,7 @@ struct Row {
     y: f64,
     rho: f64,
     vx: f64,
+    phi: f64,
     sxy: f64,
     syy: f64,
     shear_rate: f64,
@@ -75,6 +79,7 @@ fn read_rows(path: &Path) -> Vec<Row> {
                 y: v[at("y")],
                 rho: v[at("rho")],
                 vx: v[at("vx")],
+                phi: v[at("phi")],
                 sxy: v[at("sxy")],
                 syy: v[at("syy")],
                 shear_rate: v[at("shear_rate")],
@@ -195,6 +200,16 @@ fn wall_shear_stress_is_the_uniform_bulk_shear_stress_and_the_wall_holds_the_pre
         (num(&s, "I") / i_bulk - 1.0).abs() < 0.05,
         "I is the bulk's"
     );
+    // φ of the same bulk band (exact sphere–slab volumes) is what the profile's interior rows
+    // read; the rows next to the walls read lower (the kernel carries volume past the
+    // surfaces, and the grains in the crevices lie below them).
+    let phi_bulk = num(&s, "phi_bulk");
+    let phi_rows = inner.iter().map(|r| r.phi).sum::<f64>() / inner.len() as f64;
+    assert!(
+        (phi_rows / phi_bulk - 1.0).abs() < BULK_PHI_TOLERANCE,
+        "profile interior φ {phi_rows} vs phi_bulk {phi_bulk}"
+    );
+    assert!(rows[0].phi < phi_bulk && rows[rows.len() - 1].phi < phi_bulk);
     // The granular flux is Δz ∫ vx dy over the gap: between 0 and U × gap × Δz.
     let flux = num(&s, "granular_flux");
     let gap = num(&s, "gap");

@@ -23,8 +23,13 @@ pub struct Sample {
     /// Fluid-pressure part (pore-pressure couplings; zero without one), Pa.
     #[serde(default)]
     pub stress_fluid: [[f64; 3]; 3],
-    /// Solid volume fraction φ.
+    /// Solid volume fraction φ (a walled cell: of the whole gap between the inner wall
+    /// surfaces).
     pub solid_fraction: f64,
+    /// Solid fraction of the bulk: in a walled cell the band the bulk shear rate is fitted over
+    /// (`cells::wall_shear::bulk_solid_fraction`); φ itself in the periodic cell.
+    #[serde(default)]
+    pub bulk_solid_fraction: f64,
     /// Mean number of contacts per particle (touching pairs ×2 / N).
     pub coordination: f64,
     /// Coordination of the force-bearing backbone, rattlers (fewer than 2 contacts, removed

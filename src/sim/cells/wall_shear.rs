@@ -218,7 +218,29 @@ fn sample_walls(
     };
     s.nominal_shear_rate = s.wall_velocity / s.gap;
     s.shear_rate = bulk_shear_rate(w, lay, sim.params.particles.diameter);
+    s.bulk_solid_fraction = bulk_solid_fraction(w, lay, sim.params.particles.diameter);
     Ok(s)
+}
+
+/// The solid fraction of the bulk band (`bulk_band`): the exact volume of every grain inside
+/// the slab (a sphere cut by two planes: π [r² z − z³/3] between the cuts, z from its centre)
+/// over the slab's volume. The gap's φ counts the grains sitting in the walls' crevices below
+/// the inner surfaces too; this one is the φ of the flow that the bulk shear rate measures.
+pub fn bulk_solid_fraction(w: &World, lay: &WallLayout, d: f64) -> f64 {
+    let (lo, hi) = bulk_band(w, lay, d);
+    if !(hi > lo) {
+        return f64::NAN;
+    }
+    let mut volume = 0.0;
+    for i in (0..w.len()).filter(|&i| w.is_grain(i)) {
+        let (c, r) = (w.pos[i][1], w.radius[i]);
+        let (a, b) = ((lo - c).max(-r), (hi - c).min(r));
+        if b > a {
+            let prim = |z: f64| r * r * z - z * z * z / 3.0;
+            volume += std::f64::consts::PI * (prim(b) - prim(a));
+        }
+    }
+    volume / (lay.area * (hi - lo))
 }
 
 /// Grains closer than this many mean diameters to either inner wall surface are left out of

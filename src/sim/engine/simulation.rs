@@ -285,6 +285,7 @@ impl Simulation {
             strain: self.shear_strain,
             time: self.shear_time,
             solid_fraction: w.solid_fraction(),
+            bulk_solid_fraction: w.solid_fraction(),
             coordination: 2.0 * c.contacts / n,
             coordination_nonrattler: backbone.coordination,
             rattler_fraction: backbone.rattler_fraction,
