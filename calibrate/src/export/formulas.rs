@@ -24,7 +24,7 @@ pub struct LawFormula {
 }
 
 /// Laws that `export` can write — the one list: `formula` writes exactly these (a unit
-/// test holds the two together) and `tests/export_compiled.rs` compiles and checks each.
+/// test holds the two together) and `calibrate/tests/calibrate/export_compiled.rs` compiles and checks each.
 pub const EXPORTABLE: &[&str] = &[
     "jop",
     "hm",
