@@ -4,37 +4,26 @@
 //! G(y) = y C(y) + M(y). Bin averages of point and segment (branch-vector) contributions are
 //! differences of C and G, which is why a profile integrates to the particle totals exactly.
 //!
-//! - Gaussian: ψ = exp(−y²/2w²)/(√(2π) w) (w the standard deviation), M = w² ψ.
+//! - Gaussian: ψ = exp(−y²/2w²)/(√(2π) w) (w the standard deviation), M = w² ψ. C and G are
+//!   read from a table of the unit Gaussian (`gaussian_table`: cubic Hermite pieces, no `exp`
+//!   per evaluation — a profile snapshot evaluates them at every bin edge of every particle
+//!   and pair).
 //! - Lucy (1-D): ψ = (5/4c)(1 − 6u² + 8u³ − 3u⁴), u = |y|/c < 1, cutoff c = w (the MercuryDPM
 //!   convention: the width is the cutoff; the standard deviation is 0.309 c).
 
+use super::gaussian_table::{unit_cumulative, unit_cumulative_integral, UNIT_REACH};
 use serde::{Deserialize, Serialize};
 
-/// Half-width of a Gaussian's support in standard deviations beyond which C is 0 or 1 to
-/// double precision (erfc(9/√2) ≈ 2e-19).
-pub const GAUSSIAN_REACH_SIGMAS: f64 = 9.0;
+/// Half-width of a Gaussian's support in standard deviations beyond which C is taken as 0 or
+/// 1: the mass left out, erfc(7/√2)/2 ≈ 1.3e-12, is far below the table's accuracy (1e-10),
+/// and the profile conserves the totals exactly whatever the reach (C differences telescope).
+pub const GAUSSIAN_REACH_SIGMAS: f64 = UNIT_REACH;
 
 /// A coarse-graining kernel and its width, m.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Kernel {
     Gaussian { width: f64 },
     Lucy { width: f64 },
-}
-
-/// erfc(x) for x ≥ 0 by the Chebyshev fit of Press et al. (Numerical Recipes 2nd ed. §6.2,
-/// `erfcc`), fractional error < 1.2e-7 everywhere: the profile shape is that accurate, while
-/// conservation is exact whatever the accuracy (sums of C differences telescope).
-fn erfc_pos(x: f64) -> f64 {
-    let t = 1.0 / (1.0 + 0.5 * x);
-    t * (-x * x - 1.265_512_23
-        + t * (1.000_023_68
-            + t * (0.374_091_96
-                + t * (0.096_784_18
-                    + t * (-0.186_288_06
-                        + t * (0.278_868_07
-                            + t * (-1.135_203_98
-                                + t * (1.488_515_87 + t * (-0.822_152_23 + t * 0.170_872_77)))))))))
-        .exp()
 }
 
 impl Kernel {
@@ -71,14 +60,14 @@ impl Kernel {
         if y >= self.reach() {
             return 1.0;
         }
-        let half = match *self {
-            Kernel::Gaussian { width } => 0.5 * (1.0 - erfc_pos(y.abs() / (width * 2f64.sqrt()))),
+        match *self {
+            Kernel::Gaussian { width } => unit_cumulative(y / width),
             Kernel::Lucy { width } => {
                 let u = y.abs() / width;
-                1.25 * (u - 2.0 * u.powi(3) + 2.0 * u.powi(4) - 0.6 * u.powi(5))
+                let half = 1.25 * (u - 2.0 * u.powi(3) + 2.0 * u.powi(4) - 0.6 * u.powi(5));
+                0.5 + y.signum() * half
             }
-        };
-        0.5 + y.signum() * half
+        }
     }
     /// M(y) = ∫_{|y|}^{∞} t ψ(t) dt, m.
     #[inline]
@@ -103,7 +92,11 @@ impl Kernel {
         if y >= self.reach() {
             return y;
         }
-        y * self.cumulative(y) + self.moment(y)
+        match *self {
+            // G(y) = w Ĝ(y/w) for the unit Gaussian's Ĝ.
+            Kernel::Gaussian { width } => width * unit_cumulative_integral(y / width),
+            Kernel::Lucy { .. } => y * self.cumulative(y) + self.moment(y),
+        }
     }
 }
 

@@ -30,6 +30,7 @@
 pub mod autocorr;
 pub mod blocks;
 pub mod cg_kernel;
+pub mod gaussian_table;
 pub mod mixture;
 pub mod observables;
 pub mod profile;

@@ -1,5 +1,6 @@
-//! Measurement of the wall-shear cell: coarse-grained profile snapshots, several per sample
-//! interval (`profile`; the instantaneous stress rings with the light top wall), their average over the steady window and over the per-time output intervals,
+//! Measurement of the wall-shear cell: coarse-grained profile snapshots, one per sample by
+//! default (`profiles.snapshots_per_sample` asks for more), their average over the steady
+//! window and over the per-time output intervals,
 //! the granular flux f_g = Δz ∫ v_x dy of seed 002 (eq. of §4.2.1, the area under the velocity
 //! profile times the cell depth), and the wall figures (velocity, shear and normal stress of
 //! the top wall, normal stress on the bottom wall) with block-averaged error bars.

@@ -25,9 +25,13 @@ pub const MIN_SIZE_XZ_DIAMETERS: f64 = 3.0;
 pub const DEFAULT_PROFILE_WIDTH: f64 = 1.0;
 /// Default bins per mean diameter of `[profiles]` (a few bins per kernel width).
 pub const DEFAULT_BINS_PER_DIAMETER: f64 = 2.0;
-/// Default coarse-graining snapshots per sample interval: the instantaneous stress rings with
-/// the light top wall (±40 % at ~1 kHz), so one snapshot per sample is a noisy estimate.
-pub const DEFAULT_SNAPSHOTS_PER_SAMPLE: u64 = 10;
+/// Default coarse-graining snapshots per sample interval: one, taken with the sample. The
+/// instantaneous stress rings with the light top wall (±40 % at ~1 kHz), but the profiles are
+/// reported as averages over the steady window and over the per-time output intervals — tens
+/// to hundreds of samples, whose ringing averages out as well as that of ten times as many
+/// snapshots taken closer together (which are correlated); a snapshot costs tens of steps.
+/// `profiles.snapshots_per_sample` asks for more.
+pub const DEFAULT_SNAPSHOTS_PER_SAMPLE: u64 = 1;
 /// Default number of per-time profile files.
 pub const DEFAULT_PROFILE_OUTPUTS: usize = 10;
 

@@ -7,7 +7,7 @@
 //! 20:1 size ratio and every fine grain would test all of them.
 //!
 //! Used instead of the single grid when the radii span `LEVEL_RATIO` or more, or when the
-//! cell has walls. Glued wall particles of different sizes are never paired: the fine backing
+//! cell's walls are built of particles of more than one size (`applies`). Glued wall particles of different sizes are never paired: the fine backing
 //! layer overlaps the coarse wall particles it is glued to (`walls`), and a wall moves as one
 //! body. Each row i lists its partners j > i, sorted, as the single grid does, so the pair
 //! list is the same set in the same order (wall particles of one size, at lattice spacing ≥
@@ -50,13 +50,20 @@ pub struct LevelGrids {
     walls: bool,
 }
 
-/// Whether the hierarchical search applies to `w` (radii spanning `LEVEL_RATIO`, or walls).
+/// Whether the hierarchical search applies to `w`: radii spanning `LEVEL_RATIO`, or walls
+/// built of particles of more than one size (a backing layer overlaps the coarse wall
+/// particles it is glued to, and only these grids leave such pairs out). Walls of one size
+/// of particle, with grains of about their size, take the plain linked cells: the same pairs
+/// in the same order (see the module doc), found faster.
 pub fn applies(w: &World) -> bool {
-    if w.walls.is_some() {
+    let (lo, hi) = radius_span(w, |_| true);
+    if hi >= LEVEL_RATIO * lo {
         return true;
     }
-    let (lo, hi) = radius_span(w, |_| true);
-    hi >= LEVEL_RATIO * lo
+    w.walls.is_some() && {
+        let (wall_lo, wall_hi) = radius_span(w, |i| !w.is_grain(i));
+        wall_hi > wall_lo
+    }
 }
 
 /// Whether the free grains alone span `LEVEL_RATIO` in radius (a re-sort then orders by the

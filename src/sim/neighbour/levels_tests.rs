@@ -133,3 +133,54 @@ fn wall_particles_of_different_sizes_are_not_paired() {
     );
     assert_eq!(got, want);
 }
+
+#[test]
+fn walls_of_one_particle_size_take_the_plain_cells_with_the_same_pairs() {
+    // Grains of d = 1 ± 10 % between two square sheets of wall particles of d = 1 (spacing
+    // 1: the lattice neighbours touch), in a cell tall enough for the linked cells.
+    let mut rng = Rng::new(6);
+    let l = [8.0, 12.0, 8.0];
+    let (mut pos, mut radius) = (Vec::new(), Vec::new());
+    for _ in 0..300 {
+        pos.push([
+            l[0] * rng.uniform(),
+            1.0 + 7.0 * rng.uniform(),
+            l[2] * rng.uniform(),
+        ]);
+        radius.push(0.5 * (0.9 + 0.2 * rng.uniform()));
+    }
+    let mut w = World::new(LeesEdwardsCell { l, offset: 0.0 }, pos, radius, 1.0);
+    let grains = w.len();
+    for (k, y) in [(BOTTOM_WALL, 0.5), (TOP_WALL, 8.5)] {
+        for a in 0..8 {
+            for b in 0..8 {
+                w.pos.push([a as f64 + 0.5, y, b as f64 + 0.5]);
+                w.radius.push(0.5);
+            }
+        }
+        let n = w.pos.len();
+        w.kind.resize(n, k);
+    }
+    let n = w.pos.len();
+    w.kind[..grains].fill(GRAIN);
+    w.vel.resize(n, [0.0; 3]);
+    w.inv_mass.resize(n, 0.0);
+    w.id = (0..n as u32).collect();
+    w.walls = Some(WallMotion::default());
+    assert!(
+        !applies(&w),
+        "one wall particle size, radii within 2: plain cells"
+    );
+    let mut plain = PairList::new(0.1, false);
+    plain.build(&w);
+    assert_eq!(plain.levels.levels(), 0, "the level grids were not built");
+    // The level grids list the very same pairs in the same order.
+    let mut levels = PairList::new(0.1, false);
+    levels.build_levels(&w);
+    let from_levels: Vec<(u32, u32)> = levels.i.iter().cloned().zip(levels.j.clone()).collect();
+    assert_eq!(pairs(&plain), from_levels);
+    assert_eq!(pairs(&plain), brute(&w, 0.1, |_, _| false));
+    assert!(pairs(&plain)
+        .iter()
+        .any(|&(i, j)| w.kind[i as usize] != GRAIN && w.kind[j as usize] != GRAIN));
+}

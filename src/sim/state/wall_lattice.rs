@@ -124,7 +124,11 @@ pub fn insert_between_walls(
         .iter()
         .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
         .sum();
-    let fill = (solid / (INSERT_SOLID_FRACTION * lx * lz)).max(wp.gap);
+    // The centres go between the inner wall surfaces less the largest radius on each side:
+    // the layer holds `INSERT_SOLID_FRACTION` over that band, not over the whole gap (which
+    // would ask for φ ≈ 0.33–0.38 in a gap of 10–20 grains and jam the insertion).
+    let r_max = radius.iter().cloned().fold(0.0, f64::max);
+    let fill = (solid / (INSERT_SOLID_FRACTION * lx * lz) + 2.0 * r_max).max(wp.gap);
     let bottom_y = dw;
     let top_y = bottom_y + dw + fill;
     let span = top_y - bottom_y;
@@ -132,7 +136,6 @@ pub fn insert_between_walls(
         l: [lx, CELL_HEIGHT_SPANS * span + WALL_BAND_DIAMETERS * dw, lz],
         offset: 0.0,
     };
-    let r_max = radius.iter().cloned().fold(0.0, f64::max);
     let lo = bottom_y + 0.5 * dw + r_max;
     let hi = top_y - 0.5 * dw - r_max;
     let mut pos = place_between(&mut rng, &radius, &cell, [lo, hi])?;
