@@ -1,5 +1,7 @@
 //! Seconds to triangulate N random polydisperse spheres in a unit box (radii of a dense
-//! packing, φ ≈ 0.6, ±10 %), N = 1900, 2000, 20000; best and median of several runs.
+//! packing, φ ≈ 0.6, ±10 %), N = 1900, 2000, 20000; best and median of several runs, as wall
+//! time and as this thread's CPU time (Linux `/proc/thread-self/schedstat`; the machine may be
+//! shared, and the CPU time is what a free core would take).
 //!
 //! `cargo run --release -p rheocal-mesh --example bench_mesh`
 
@@ -22,25 +24,64 @@ fn spheres(n: usize, seed: u64) -> (Vec<[f64; 3]>, Vec<f64>) {
     (p, w)
 }
 
+/// This thread's CPU time in seconds (0 where /proc is not available).
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(0.0, |ns| ns * 1e-9)
+}
+
+/// A cubic lattice of about n equal spheres (every cell cospherical: the exact path's worst case).
+fn lattice(n: usize) -> (Vec<[f64; 3]>, Vec<f64>) {
+    let k = (n as f64).cbrt().round() as usize;
+    let mut p = Vec::new();
+    for i in 0..k {
+        for j in 0..k {
+            for l in 0..k {
+                p.push([i as f64, j as f64, l as f64]);
+            }
+        }
+    }
+    let w = vec![0.2; p.len()];
+    (p, w)
+}
+
 fn main() {
-    for (n, reps) in [(1900, 30), (2000, 30), (20000, 5)] {
-        let (p, w) = spheres(n, 42);
+    let cases: [(&str, usize, usize); 4] = [
+        ("random", 1900, 30),
+        ("random", 2000, 30),
+        ("random", 20000, 5),
+        ("lattice", 8000, 3),
+    ];
+    for (kind, n, reps) in cases {
+        let (p, w) = if kind == "random" {
+            spheres(n, 42)
+        } else {
+            lattice(n)
+        };
         let mut times = Vec::new();
+        let mut cpu = Vec::new();
         let mut cells = 0;
         let mut hidden = 0;
         for _ in 0..reps {
-            let t0 = Instant::now();
+            let (t0, c0) = (Instant::now(), cpu_seconds());
             let t = regular_triangulation(&p, &w).expect("random spheres are not flat");
             times.push(t0.elapsed().as_secs_f64());
+            cpu.push(cpu_seconds() - c0);
             cells = t.tets.len();
             hidden = t.hidden.len();
         }
         times.sort_by(f64::total_cmp);
+        cpu.sort_by(f64::total_cmp);
         println!(
-            "N = {n:6}: {cells:7} cells, {hidden} hidden, best {:.4} s, median {:.4} s ({:.2} µs/point)",
+            "{kind:7} N = {n:6}: {cells:7} cells, {hidden} hidden; wall best {:.4} s, median {:.4} s; \
+             CPU best {:.4} s, median {:.4} s ({:.2} µs/point)",
             times[0],
             times[times.len() / 2],
-            1e6 * times[times.len() / 2] / n as f64
+            cpu[0],
+            cpu[cpu.len() / 2],
+            1e6 * cpu[cpu.len() / 2] / n as f64
         );
     }
 }

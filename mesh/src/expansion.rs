@@ -160,6 +160,116 @@ impl Expansion {
     }
 }
 
+/// In-place `acc[..n] + b` (GROW-EXPANSION with zero elimination); returns the new length.
+/// `acc` must have room for n + 1 components. In place is safe: component i is read before
+/// any write at an index ≤ i.
+#[inline]
+pub fn grow_in_place(acc: &mut [f64], n: usize, b: f64) -> usize {
+    let mut q = b;
+    let mut h = 0;
+    for i in 0..n {
+        let (x, y) = two_sum(q, acc[i]);
+        if y != 0.0 {
+            acc[h] = y;
+            h += 1;
+        }
+        q = x;
+    }
+    if q != 0.0 {
+        acc[h] = q;
+        h += 1;
+    }
+    h
+}
+
+/// `acc[..n] + e`, in place; returns the new length (room for n + e.len() components needed).
+#[inline]
+pub fn add_in_place(acc: &mut [f64], mut n: usize, e: &[f64]) -> usize {
+    for &c in e {
+        n = grow_in_place(acc, n, c);
+    }
+    n
+}
+
+/// `e · b` into `h` (SCALE-EXPANSION with zero elimination); returns the length (≤ 2 e.len()).
+#[inline]
+pub fn scale_into(e: &[f64], b: f64, h: &mut [f64]) -> usize {
+    let mut n = 0;
+    let Some((&first, rest)) = e.split_first() else {
+        return 0;
+    };
+    let (mut q, low) = two_product(first, b);
+    if low != 0.0 {
+        h[n] = low;
+        n += 1;
+    }
+    for &c in rest {
+        let (p1, p0) = two_product(c, b);
+        let (s, lo) = two_sum(q, p0);
+        if lo != 0.0 {
+            h[n] = lo;
+            n += 1;
+        }
+        let (hi, lo2) = two_sum(p1, s);
+        if lo2 != 0.0 {
+            h[n] = lo2;
+            n += 1;
+        }
+        q = hi;
+    }
+    if q != 0.0 {
+        h[n] = q;
+        n += 1;
+    }
+    n
+}
+
+/// `acc[..n] + sign · e · f`, in place, with `tmp` (≥ 2 e.len()) as scratch; returns the new
+/// length (room for n + 2 e.len() f.len() components needed).
+#[inline]
+pub fn add_product_in_place(
+    acc: &mut [f64],
+    mut n: usize,
+    e: &[f64],
+    f: &[f64],
+    sign: f64,
+    tmp: &mut [f64],
+) -> usize {
+    for &c in f {
+        let m = scale_into(e, sign * c, tmp);
+        n = add_in_place(acc, n, &tmp[..m]);
+    }
+    n
+}
+
+/// The exact `a·d − b·c` of four doubles into `h` (at most 4 components); returns the length.
+#[inline]
+pub fn two_by_two_into(a: f64, d: f64, b: f64, c: f64, h: &mut [f64; 4]) -> usize {
+    let (x, y) = two_product(a, d);
+    let mut n = 0;
+    if y != 0.0 {
+        h[n] = y;
+        n += 1;
+    }
+    if x != 0.0 {
+        h[n] = x;
+        n += 1;
+    }
+    let (x, y) = two_product(-b, c);
+    n = grow_in_place(h, n, y);
+    grow_in_place(h, n, x)
+}
+
+/// The sign of an expansion held in `h[..n]`: that of its most significant component.
+#[inline]
+pub fn sign_of(h: &[f64]) -> i32 {
+    match h.last() {
+        None => 0,
+        Some(&c) if c > 0.0 => 1,
+        Some(_) => -1,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -190,6 +300,31 @@ mod tests {
         let r = p.sub(&Expansion::from(1.0));
         assert_eq!(r.sign(), -1);
         assert_eq!(r.approx(), -f64::EPSILON * f64::EPSILON);
+    }
+
+    #[test]
+    fn stack_routines_agree_with_the_vector_ones() {
+        // (2^60 + 3)(2^-40 − 7) + 5·(1 + ε) − (a·d − b·c) with awkward magnitudes.
+        let e = Expansion::from((1u64 << 60) as f64).add(&Expansion::from(3.0));
+        let f = Expansion::from(2f64.powi(-40)).add(&Expansion::from(-7.0));
+        let g = Expansion::product(5.0, 1.0 + f64::EPSILON);
+        let (a, b, c, d) = (1e17 + 1.0, 3e-5, 1.0 / 3.0, -2.5e10);
+        let want = e
+            .mul(&f)
+            .add(&g)
+            .sub(&Expansion::product(a, d).sub(&Expansion::product(b, c)));
+        let mut acc = [0.0; 64];
+        let mut tmp = [0.0; 16];
+        let mut n = add_product_in_place(&mut acc, 0, &e.0, &f.0, 1.0, &mut tmp);
+        n = add_in_place(&mut acc, n, &g.0);
+        let mut m4 = [0.0; 4];
+        let k = two_by_two_into(a, d, b, c, &mut m4);
+        for &x in &m4[..k] {
+            n = grow_in_place(&mut acc, n, -x);
+        }
+        let got = Expansion(acc[..n].to_vec());
+        assert_eq!(got.sub(&want).sign(), 0);
+        assert_eq!(sign_of(&acc[..n]), want.sign());
     }
 
     #[test]

@@ -22,7 +22,9 @@
 //! first differences of exact inputs count one). Exact for any finite doubles as long as no
 //! intermediate product overflows or underflows (see `expansion`).
 
-use crate::expansion::Expansion;
+use crate::expansion::{
+    add_in_place, add_product_in_place, sign_of, two_by_two_into, two_diff, two_product, Expansion,
+};
 
 /// Unit roundoff of f64, 2⁻⁵³.
 const EPS: f64 = f64::EPSILON * 0.5;
@@ -34,6 +36,17 @@ const ORIENT2D_BOUND: f64 = 5.0 * EPS;
 /// Filter of the power test: error order 17 (2×2 minors 4, 3×3 minors 8, lifts 6, lift × minor
 /// 15, two balanced sums 17), with spare for the rounding of the bound itself.
 const POWER_BOUND: f64 = 19.0 * EPS;
+
+/// The rows other than r of four, in order.
+const OTHERS4: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
+/// The rows other than r of five, in order.
+const OTHERS5: [[usize; 4]; 5] = [
+    [1, 2, 3, 4],
+    [0, 2, 3, 4],
+    [0, 1, 3, 4],
+    [0, 1, 2, 4],
+    [0, 1, 2, 3],
+];
 
 /// A weighted point as the predicates see it: position, weight (r²), and the index that orders
 /// the symbolic perturbation (smaller index ⇒ larger perturbed weight).
@@ -67,8 +80,38 @@ fn shewchuk_orient3d(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], d: &[f64; 3]) -> 
     } else if det < -bound {
         -1
     } else {
-        shewchuk_orient3d_exact(a, b, c, d)
+        orient3d_stage_b(a, b, c, d).unwrap_or_else(|| shewchuk_orient3d_exact(a, b, c, d))
     }
+}
+
+/// The exact differences p − q of three coordinates, or None if one is not a double.
+#[inline]
+fn exact_diff(p: &[f64; 3], q: &[f64; 3]) -> Option<[f64; 3]> {
+    let mut r = [0.0; 3];
+    for k in 0..3 {
+        let (x, y) = two_diff(p[k], q[k]);
+        if y != 0.0 {
+            return None;
+        }
+        r[k] = x;
+    }
+    Some(r)
+}
+
+/// Exact sign of det[a − d; b − d; c − d] on the stack when the nine differences are doubles
+/// (always for lattice-like inputs): three 2×2 minors of ≤ 4 components, scaled and summed.
+fn orient3d_stage_b(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], d: &[f64; 3]) -> Option<i32> {
+    let (ad, bd, cd) = (exact_diff(a, d)?, exact_diff(b, d)?, exact_diff(c, d)?);
+    let mut acc = [0.0; 32];
+    let mut tmp = [0.0; 8];
+    let mut m = [0.0; 4];
+    let mut n = 0;
+    for (z, p, q) in [(ad[2], bd, cd), (bd[2], cd, ad), (cd[2], ad, bd)] {
+        // z · (p_x q_y − q_x p_y)
+        let k = two_by_two_into(p[0], q[1], q[0], p[1], &mut m);
+        n = add_product_in_place(&mut acc, n, &m[..k], &[z], 1.0, &mut tmp);
+    }
+    Some(sign_of(&acc[..n]))
 }
 
 /// The exact sign of det[a − d; b − d; c − d].
@@ -114,6 +157,17 @@ pub fn orient2d(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], u: usize, v: usize) ->
     }
     if det < -bound {
         return -1;
+    }
+    let (au, av, bu, bv) = (
+        two_diff(a[u], c[u]),
+        two_diff(a[v], c[v]),
+        two_diff(b[u], c[u]),
+        two_diff(b[v], c[v]),
+    );
+    if au.1 == 0.0 && av.1 == 0.0 && bu.1 == 0.0 && bv.1 == 0.0 {
+        let mut m = [0.0; 4];
+        let k = two_by_two_into(au.0, bv.0, av.0, bu.0, &mut m);
+        return sign_of(&m[..k]);
     }
     let l = Expansion::diff(a[u], c[u]).mul(&Expansion::diff(b[v], c[v]));
     let r = Expansion::diff(a[v], c[v]).mul(&Expansion::diff(b[u], c[u]));
@@ -166,8 +220,65 @@ pub fn power_det_sign(q: &[WPoint; 4], e: &WPoint) -> i32 {
     } else if det < -bound {
         -1
     } else {
-        power_det_exact(q, e).sign()
+        power_stage_b(q, e).unwrap_or_else(|| power_det_exact(q, e).sign())
     }
+}
+
+/// The exact lift |x|² − dw of exact differences x and weight difference dw (≤ 7 components).
+#[inline]
+fn lift_into(x: &[f64; 3], dw: f64, h: &mut [f64; 8]) -> usize {
+    let mut n = 0;
+    for &c in x {
+        let (hi, lo) = two_product(c, c);
+        n = add_in_place(h, n, &[lo, hi]);
+    }
+    add_in_place(h, n, &[-dw])
+}
+
+/// The exact sign of the lifted determinant on the stack when the coordinate and weight
+/// differences are doubles: 2×2 minors (≤ 4 components), 3×3 minors (≤ 24), lifts (≤ 7),
+/// the determinant (≤ 1344).
+fn power_stage_b(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
+    let mut x = [[0.0; 3]; 4];
+    let mut l = [[0.0; 8]; 4];
+    let mut ln = [0usize; 4];
+    for i in 0..4 {
+        x[i] = exact_diff(&q[i].p, &e.p)?;
+        let (dw, tail) = two_diff(q[i].w, e.w);
+        if tail != 0.0 {
+            return None;
+        }
+        ln[i] = lift_into(&x[i], dw, &mut l[i]);
+    }
+    // xy[i][j] = X_i Y_j − X_j Y_i.
+    let mut xy = [[[0.0; 4]; 4]; 4];
+    let mut xyn = [[0usize; 4]; 4];
+    for i in 0..4 {
+        for j in i + 1..4 {
+            xyn[i][j] = two_by_two_into(x[i][0], x[j][1], x[j][0], x[i][1], &mut xy[i][j]);
+        }
+    }
+    let mut tmp = [0.0; 48];
+    let mut acc = [0.0; 1400];
+    let mut n = 0;
+    for r in 0..4 {
+        // M_r = det3 of the rows other than r: Z_p XY(q,s) − Z_q XY(p,s) + Z_s XY(p,q).
+        let o: Vec<usize> = (0..4).filter(|&k| k != r).collect();
+        let (p, qq, s) = (o[0], o[1], o[2]);
+        let mut m = [0.0; 24];
+        let mut mn = 0;
+        for (z, i, j, sign) in [
+            (x[p][2], qq, s, 1.0),
+            (x[qq][2], p, s, -1.0),
+            (x[s][2], p, qq, 1.0),
+        ] {
+            mn = add_product_in_place(&mut m, mn, &xy[i][j][..xyn[i][j]], &[z], sign, &mut tmp);
+        }
+        // raw = Σ_r (−1)^(r+3) L_r M_r.
+        let sign = if (r + 3) % 2 == 0 { 1.0 } else { -1.0 };
+        n = add_product_in_place(&mut acc, n, &m[..mn], &l[r][..ln[r]], sign, &mut tmp);
+    }
+    Some(sign_of(&acc[..n]))
 }
 
 /// The exact lifted determinant (see `power_det_sign`).
@@ -223,8 +334,8 @@ fn perturbed_power_sign(q: &[WPoint; 4], e: &WPoint) -> i32 {
     let mut order = [0usize, 1, 2, 3, 4];
     order.sort_by_key(|&i| rows[i].index);
     for &i in &order {
-        let o: Vec<&[f64; 3]> = (0..5).filter(|&k| k != i).map(|k| &rows[k].p).collect();
-        let s = shewchuk_orient3d(o[0], o[1], o[2], o[3]);
+        let [a, b, c, d] = OTHERS5[i].map(|k| &rows[k].p);
+        let s = shewchuk_orient3d(a, b, c, d);
         if s != 0 {
             return if i % 2 == 0 { s } else { -s };
         }
@@ -243,6 +354,53 @@ pub fn coplanar_power_side(t: &[WPoint; 3], p: &WPoint) -> i32 {
     // Rows (u_i − u_p, v_i − v_p, |i − p|² − w_i + w_p): the 4×4 [u, v, l, 1] determinant with
     // the 3-D lift; the linear part of the translated lift drops out because all four points lie
     // in one plane through p.
+    let mut s =
+        coplanar_stage_b(t, p, u, v).unwrap_or_else(|| coplanar_det_exact(t, p, u, v).sign());
+    if s == 0 {
+        // det(ε) = det − Σ ε_i (−1)^(i+2) O2(others): first non-zero gives (−1)^(i+1) O2.
+        let pts = [t[0], t[1], t[2], *p];
+        let mut order = [0usize, 1, 2, 3];
+        order.sort_by_key(|&i| pts[i].index);
+        for &i in &order {
+            let [a, b, c] = OTHERS4[i].map(|k| &pts[k].p);
+            let s2 = orient2d(a, b, c, u, v);
+            if s2 != 0 {
+                s = if i % 2 == 1 { s2 } else { -s2 };
+                break;
+            }
+        }
+    }
+    // Inside the power circle ⟺ det · O2(abc) > 0.
+    s * o_abc
+}
+
+/// The coplanar determinant det3 of rows (U, V, L), on the stack when the differences are
+/// doubles: L_0 UV(1,2) − L_1 UV(0,2) + L_2 UV(0,1) (≤ 168 components).
+fn coplanar_stage_b(t: &[WPoint; 3], p: &WPoint, u: usize, v: usize) -> Option<i32> {
+    let mut x = [[0.0; 3]; 3];
+    let mut l = [[0.0; 8]; 3];
+    let mut ln = [0usize; 3];
+    for i in 0..3 {
+        x[i] = exact_diff(&t[i].p, &p.p)?;
+        let (dw, tail) = two_diff(t[i].w, p.w);
+        if tail != 0.0 {
+            return None;
+        }
+        ln[i] = lift_into(&x[i], dw, &mut l[i]);
+    }
+    let mut acc = [0.0; 192];
+    let mut tmp = [0.0; 16];
+    let mut m = [0.0; 4];
+    let mut n = 0;
+    for (r, i, j, sign) in [(0, 1, 2, 1.0), (1, 0, 2, -1.0), (2, 0, 1, 1.0)] {
+        let k = two_by_two_into(x[i][u], x[j][v], x[j][u], x[i][v], &mut m);
+        n = add_product_in_place(&mut acc, n, &m[..k], &l[r][..ln[r]], sign, &mut tmp);
+    }
+    Some(sign_of(&acc[..n]))
+}
+
+/// The coplanar determinant in full expansion arithmetic.
+fn coplanar_det_exact(t: &[WPoint; 3], p: &WPoint, u: usize, v: usize) -> Expansion {
     let rows: Vec<[Expansion; 3]> = t
         .iter()
         .map(|q| {
@@ -255,23 +413,7 @@ pub fn coplanar_power_side(t: &[WPoint; 3], p: &WPoint) -> i32 {
             [d[u].clone(), d[v].clone(), l]
         })
         .collect();
-    let mut s = det3_exact(&rows[0], &rows[1], &rows[2]).sign();
-    if s == 0 {
-        // det(ε) = det − Σ ε_i (−1)^(i+2) O2(others): first non-zero gives (−1)^(i+1) O2.
-        let pts = [t[0], t[1], t[2], *p];
-        let mut order = [0usize, 1, 2, 3];
-        order.sort_by_key(|&i| pts[i].index);
-        for &i in &order {
-            let o: Vec<&[f64; 3]> = (0..4).filter(|&k| k != i).map(|k| &pts[k].p).collect();
-            let s2 = orient2d(o[0], o[1], o[2], u, v);
-            if s2 != 0 {
-                s = if i % 2 == 1 { s2 } else { -s2 };
-                break;
-            }
-        }
-    }
-    // Inside the power circle ⟺ det · O2(abc) > 0.
-    s * o_abc
+    det3_exact(&rows[0], &rows[1], &rows[2])
 }
 
 /// Two coordinate axes on which the triangle abc projects to a non-degenerate triangle: drop the
@@ -301,6 +443,54 @@ mod tests {
 
     fn wp(p: [f64; 3], w: f64, index: u32) -> WPoint {
         WPoint { p, w, index }
+    }
+
+    /// A small generator for the agreement tests.
+    fn lcg(s: &mut u64) -> f64 {
+        *s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*s >> 33) % 9) as f64 - 4.0
+    }
+
+    #[test]
+    fn stack_exact_paths_agree_with_the_expansion_paths() {
+        // Small integers (exact differences, many exact zeros), scaled by 2^±30.
+        let mut s = 7u64;
+        let mut zeros = 0;
+        for round in 0..4000 {
+            let sc = [1.0, 2f64.powi(30), 2f64.powi(-30)][round % 3];
+            let mut pt = || [lcg(&mut s) * sc, lcg(&mut s) * sc, lcg(&mut s) * sc];
+            let (a, b, c, d, e) = (pt(), pt(), pt(), pt(), pt());
+            let o = orient3d_stage_b(&a, &b, &c, &d).unwrap();
+            assert_eq!(o, shewchuk_orient3d_exact(&a, &b, &c, &d));
+            let w = |s: &mut u64| (lcg(s) + 4.0).abs() * sc * sc;
+            let q = [
+                wp(a, w(&mut s), 0),
+                wp(b, w(&mut s), 1),
+                wp(c, w(&mut s), 2),
+                wp(d, w(&mut s), 3),
+            ];
+            let ew = wp(e, w(&mut s), 4);
+            let fast = power_stage_b(&q, &ew).unwrap();
+            assert_eq!(fast, power_det_exact(&q, &ew).sign(), "round {round}");
+            zeros += (fast == 0) as usize;
+            let tri = [q[0], q[1], q[2]];
+            assert_eq!(
+                coplanar_stage_b(&tri, &ew, 0, 1).unwrap(),
+                coplanar_det_exact(&tri, &ew, 0, 1).sign()
+            );
+        }
+        assert!(zeros > 5, "exact zeros must occur ({zeros})");
+        // Inexact differences are left to the expansion path.
+        assert_eq!(
+            orient3d_stage_b(&[0.1, 0.0, 0.0], &[1e20, 0.0, 0.0], &[0.0; 3], &[0.0; 3]),
+            Some(0)
+        );
+        assert_eq!(
+            orient3d_stage_b(&[1.0, 0.0, 0.0], &[0.0; 3], &[0.0; 3], &[1e-20, 0.0, 0.0]),
+            None
+        );
     }
 
     #[test]

@@ -8,9 +8,20 @@ const BITS: u32 = 21;
 
 /// The indices `ids`, reordered along the Hilbert curve of their points.
 pub fn hilbert_order(points: &[[f64; 3]], ids: &mut [u32]) {
-    if ids.len() < 2 {
-        return;
+    let keyed = keys_of(points, ids);
+    for (slot, (_, i)) in ids.iter_mut().zip(keyed) {
+        *slot = i;
     }
+}
+
+/// (Hilbert key, index) of every point, sorted: the insertion order, with equal positions
+/// adjacent (they have equal keys).
+pub fn hilbert_keys(points: &[[f64; 3]]) -> Vec<(u64, u32)> {
+    let ids: Vec<u32> = (0..points.len() as u32).collect();
+    keys_of(points, &ids)
+}
+
+fn keys_of(points: &[[f64; 3]], ids: &[u32]) -> Vec<(u64, u32)> {
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
     for &i in ids.iter() {
@@ -43,9 +54,7 @@ pub fn hilbert_order(points: &[[f64; 3]], ids: &mut [u32]) {
         })
         .collect();
     keyed.sort_unstable();
-    for (slot, (_, i)) in ids.iter_mut().zip(keyed) {
-        *slot = i;
-    }
+    keyed
 }
 
 /// The position along the Hilbert curve of the cell with integer coordinates `x` (Skilling 2004,

@@ -11,7 +11,7 @@
 //! same symbolic perturbation as the 3-D test, so both sides of the face always agree.
 
 use crate::predicates::{coplanar_power_side, orient2d, orient3d, power_side, WPoint};
-use crate::spatial_sort::hilbert_order;
+use crate::spatial_sort::hilbert_keys;
 use crate::{MeshError, Triangulation, NONE};
 
 /// Marks a free cell slot (its first vertex).
@@ -38,7 +38,22 @@ struct Builder<'a> {
     stack: Vec<u32>,
     cavity: Vec<u32>,
     boundary: Vec<(u32, usize, u32)>,
-    links: Vec<(u32, u32, u32, usize)>,
+    /// Faces awaiting their partner across an edge: per-vertex lists keyed by the edge's lower
+    /// vertex (`vhead`, valid when `vhead_stamp` equals `link_stamp`).
+    links: Vec<Link>,
+    vhead: Vec<u32>,
+    vhead_stamp: Vec<u32>,
+    link_stamp: u32,
+}
+
+/// A cell face containing the apex, waiting for the other face through the same edge.
+#[derive(Clone, Copy)]
+struct Link {
+    /// The edge's higher vertex (the list is the lower vertex's).
+    other: u32,
+    tet: u32,
+    slot: u8,
+    next: u32,
 }
 
 /// Builds the regular triangulation; see `crate::regular_triangulation`.
@@ -61,8 +76,8 @@ pub fn build(centres: &[[f64; 3]], weights: &[f64]) -> Result<Triangulation, Mes
     if n >= (u32::MAX - 2) as usize {
         return Err(MeshError::TooManyPoints { n });
     }
-    let (mut order, mut hidden) = unique_points(centres, weights);
-    hilbert_order(centres, &mut order);
+    let keyed = hilbert_keys(centres);
+    let (order, mut hidden) = unique_points(centres, weights, &keyed);
     let first = initial_simplex(centres, &order).ok_or(MeshError::Flat)?;
     let mut b = Builder::new(centres, weights);
     b.hidden.append(&mut hidden);
@@ -75,28 +90,42 @@ pub fn build(centres: &[[f64; 3]], weights: &[f64]) -> Result<Triangulation, Mes
     Ok(b.finish())
 }
 
-/// Removes exact duplicates: of points at the same position, the largest weight is kept (on a
-/// tie, the smallest index — the one the symbolic perturbation weighs most); the others are
-/// redundant. Returns (kept indices, hidden indices).
-fn unique_points(p: &[[f64; 3]], w: &[f64]) -> (Vec<u32>, Vec<u32>) {
-    let mut ids: Vec<u32> = (0..p.len() as u32).collect();
-    // Finite inputs: partial_cmp is total and treats −0.0 = 0.0.
-    let key = |i: u32| p[i as usize];
-    ids.sort_unstable_by(|&a, &b| {
-        key(a)
-            .partial_cmp(&key(b))
-            .unwrap_or(std::cmp::Ordering::Equal)
-            .then(w[b as usize].total_cmp(&w[a as usize]))
-            .then(a.cmp(&b))
-    });
-    let mut kept = Vec::with_capacity(ids.len());
+/// Removes exact duplicates from the Hilbert-sorted points (equal points have equal keys, so
+/// only runs of equal keys are compared): of points at the same position, the largest weight is
+/// kept (on a tie, the smallest index — the one the symbolic perturbation weighs most); the
+/// others are redundant. Returns (kept indices in Hilbert order, hidden indices).
+fn unique_points(p: &[[f64; 3]], w: &[f64], keyed: &[(u64, u32)]) -> (Vec<u32>, Vec<u32>) {
+    let mut kept = Vec::with_capacity(keyed.len());
     let mut hidden = Vec::new();
-    for (j, &i) in ids.iter().enumerate() {
-        if j > 0 && key(ids[j - 1]) == key(i) {
-            hidden.push(i);
-        } else {
-            kept.push(i);
+    let mut run = Vec::new();
+    let mut i = 0;
+    while i < keyed.len() {
+        let mut j = i + 1;
+        while j < keyed.len() && keyed[j].0 == keyed[i].0 {
+            j += 1;
         }
+        if j == i + 1 {
+            kept.push(keyed[i].1);
+        } else {
+            // Finite inputs: `==` treats −0.0 and 0.0 as one position.
+            run.clear();
+            run.extend(keyed[i..j].iter().map(|k| k.1));
+            run.sort_unstable_by(|&a, &b| {
+                p[a as usize]
+                    .partial_cmp(&p[b as usize])
+                    .unwrap_or(std::cmp::Ordering::Equal)
+                    .then(w[b as usize].total_cmp(&w[a as usize]))
+                    .then(a.cmp(&b))
+            });
+            for (m, &v) in run.iter().enumerate() {
+                if m > 0 && p[run[m - 1] as usize] == p[v as usize] {
+                    hidden.push(v);
+                } else {
+                    kept.push(v);
+                }
+            }
+        }
+        i = j;
     }
     (kept, hidden)
 }
@@ -142,6 +171,9 @@ impl<'a> Builder<'a> {
             cavity: Vec::new(),
             boundary: Vec::new(),
             links: Vec::new(),
+            vhead: vec![NONE; n + 1],
+            vhead_stamp: vec![0; n + 1],
+            link_stamp: 0,
         }
     }
 
@@ -181,15 +213,21 @@ impl<'a> Builder<'a> {
             self.nbr[t0 as usize][k] = t;
             *slot = t;
         }
-        self.links.clear();
+        self.begin_links();
         for &t in &outer {
             self.push_links(t, self.inf);
         }
-        self.join_links();
         self.last = t0;
     }
 
-    /// Records the three faces of cell t that contain `apex`, keyed by their other edge.
+    /// Starts a new set of faces to pair.
+    fn begin_links(&mut self) {
+        self.link_stamp += 1;
+        self.links.clear();
+    }
+
+    /// Pairs the three faces of cell t that contain `apex` with the faces through the same
+    /// edges seen before (each edge of a cavity boundary is shared by exactly two faces).
     fn push_links(&mut self, t: u32, apex: u32) {
         let v = self.tets[t as usize];
         let k = v.iter().position(|&x| x == apex).unwrap_or(0);
@@ -205,23 +243,40 @@ impl<'a> Builder<'a> {
                     m += 1;
                 }
             }
-            self.links.push((e[0].min(e[1]), e[0].max(e[1]), t, j));
+            self.link_face(e[0].min(e[1]), e[0].max(e[1]), t, j);
         }
     }
 
-    /// Pairs the recorded faces with equal edges (each cavity-boundary edge has exactly two).
-    fn join_links(&mut self) {
-        self.links.sort_unstable();
-        for pair in self.links.chunks_exact(2) {
-            let (a0, a1, ta, ja) = pair[0];
-            let (b0, b1, tb, jb) = pair[1];
-            debug_assert!(
-                a0 == b0 && a1 == b1,
-                "cavity boundary is not a closed surface"
-            );
-            self.nbr[ta as usize][ja] = tb;
-            self.nbr[tb as usize][jb] = ta;
+    fn link_face(&mut self, lo: u32, hi: u32, t: u32, j: usize) {
+        let l = lo as usize;
+        if self.vhead_stamp[l] != self.link_stamp {
+            self.vhead_stamp[l] = self.link_stamp;
+            self.vhead[l] = NONE;
         }
+        let mut prev = NONE;
+        let mut cur = self.vhead[l];
+        while cur != NONE {
+            let e = self.links[cur as usize];
+            if e.other == hi {
+                self.nbr[e.tet as usize][e.slot as usize] = t;
+                self.nbr[t as usize][j] = e.tet;
+                if prev == NONE {
+                    self.vhead[l] = e.next;
+                } else {
+                    self.links[prev as usize].next = e.next;
+                }
+                return;
+            }
+            prev = cur;
+            cur = e.next;
+        }
+        self.links.push(Link {
+            other: hi,
+            tet: t,
+            slot: j as u8,
+            next: self.vhead[l],
+        });
+        self.vhead[l] = (self.links.len() - 1) as u32;
     }
 
     fn is_infinite(&self, t: u32) -> Option<usize> {
@@ -370,7 +425,7 @@ impl<'a> Builder<'a> {
             }
         }
         // Cone every boundary face to p; the new cell keeps the orientation of the removed one.
-        self.links.clear();
+        self.begin_links();
         let mut first_finite = NONE;
         let mut first_new = NONE;
         for bi in 0..self.boundary.len() {
@@ -396,7 +451,6 @@ impl<'a> Builder<'a> {
             }
             self.push_links(nt, p);
         }
-        self.join_links();
         // Vertices of the removed cells that are not on the boundary are now redundant.
         for ci in 0..self.cavity.len() {
             let c = self.cavity[ci];
