@@ -68,18 +68,10 @@ impl Expansion {
 
     /// `self + b` for one double (Shewchuk's GROW-EXPANSION with zero elimination).
     fn grow(&self, b: f64) -> Self {
-        let mut out = Vec::with_capacity(self.0.len() + 1);
-        let mut q = b;
-        for &e in &self.0 {
-            let (x, y) = two_sum(q, e);
-            if y != 0.0 {
-                out.push(y);
-            }
-            q = x;
-        }
-        if q != 0.0 {
-            out.push(q);
-        }
+        let mut out = self.0.clone();
+        out.push(0.0);
+        let n = grow_in_place(&mut out, self.0.len(), b);
+        out.truncate(n);
         Expansion(out)
     }
 
@@ -109,30 +101,9 @@ impl Expansion {
 
     /// `self · b` for one double (SCALE-EXPANSION with zero elimination).
     fn scale(&self, b: f64) -> Self {
-        let mut out = Vec::with_capacity(2 * self.0.len());
-        let mut it = self.0.iter();
-        let Some(&first) = it.next() else {
-            return Expansion(out);
-        };
-        let (mut q, low) = two_product(first, b);
-        if low != 0.0 {
-            out.push(low);
-        }
-        for &e in it {
-            let (p1, p0) = two_product(e, b);
-            let (s, lo) = two_sum(q, p0);
-            if lo != 0.0 {
-                out.push(lo);
-            }
-            let (hi, lo2) = two_sum(p1, s);
-            if lo2 != 0.0 {
-                out.push(lo2);
-            }
-            q = hi;
-        }
-        if q != 0.0 {
-            out.push(q);
-        }
+        let mut out = vec![0.0; 2 * self.0.len()];
+        let n = scale_into(&self.0, b, &mut out);
+        out.truncate(n);
         Expansion(out)
     }
 

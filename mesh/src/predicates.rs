@@ -235,14 +235,17 @@ fn lift_into(x: &[f64; 3], dw: f64, h: &mut [f64; 8]) -> usize {
     add_in_place(h, n, &[-dw])
 }
 
-/// The exact sign of the lifted determinant on the stack when the coordinate and weight
-/// differences are doubles: 2×2 minors (≤ 4 components), 3×3 minors (≤ 24), lifts (≤ 7),
-/// the determinant (≤ 1344).
-fn power_stage_b(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
-    let mut x = [[0.0; 3]; 4];
-    let mut l = [[0.0; 8]; 4];
-    let mut ln = [0usize; 4];
-    for i in 0..4 {
+/// The rows of a lifted determinant translated to e — exact differences x_i − e and lifts
+/// |x_i − e|² − (w_i − w_e) (≤ 7 components) — or None if a difference is not a double.
+#[allow(clippy::type_complexity)]
+fn exact_rows<const N: usize>(
+    q: &[WPoint; N],
+    e: &WPoint,
+) -> Option<([[f64; 3]; N], [[f64; 8]; N], [usize; N])> {
+    let mut x = [[0.0; 3]; N];
+    let mut l = [[0.0; 8]; N];
+    let mut ln = [0usize; N];
+    for i in 0..N {
         x[i] = exact_diff(&q[i].p, &e.p)?;
         let (dw, tail) = two_diff(q[i].w, e.w);
         if tail != 0.0 {
@@ -250,6 +253,14 @@ fn power_stage_b(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
         }
         ln[i] = lift_into(&x[i], dw, &mut l[i]);
     }
+    Some((x, l, ln))
+}
+
+/// The exact sign of the lifted determinant on the stack when the coordinate and weight
+/// differences are doubles: 2×2 minors (≤ 4 components), 3×3 minors (≤ 24), lifts (≤ 7),
+/// the determinant (≤ 1344).
+fn power_stage_b(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
+    let (x, l, ln) = exact_rows(q, e)?;
     // xy[i][j] = X_i Y_j − X_j Y_i.
     let mut xy = [[[0.0; 4]; 4]; 4];
     let mut xyn = [[0usize; 4]; 4];
@@ -377,17 +388,7 @@ pub fn coplanar_power_side(t: &[WPoint; 3], p: &WPoint) -> i32 {
 /// The coplanar determinant det3 of rows (U, V, L), on the stack when the differences are
 /// doubles: L_0 UV(1,2) − L_1 UV(0,2) + L_2 UV(0,1) (≤ 168 components).
 fn coplanar_stage_b(t: &[WPoint; 3], p: &WPoint, u: usize, v: usize) -> Option<i32> {
-    let mut x = [[0.0; 3]; 3];
-    let mut l = [[0.0; 8]; 3];
-    let mut ln = [0usize; 3];
-    for i in 0..3 {
-        x[i] = exact_diff(&t[i].p, &p.p)?;
-        let (dw, tail) = two_diff(t[i].w, p.w);
-        if tail != 0.0 {
-            return None;
-        }
-        ln[i] = lift_into(&x[i], dw, &mut l[i]);
-    }
+    let (x, l, ln) = exact_rows(t, p)?;
     let mut acc = [0.0; 192];
     let mut tmp = [0.0; 16];
     let mut m = [0.0; 4];

@@ -250,3 +250,31 @@ fn grains_with_six_virtual_wall_spheres_of_radius_1e6() {
         assert!(!t.hidden.contains(&v), "wall sphere {v} is a vertex");
     }
 }
+
+#[test]
+fn nearly_degenerate_inputs_where_the_filter_fails() {
+    // A lattice shaken by a few ulps (a crystallised packing) and random points on the unit
+    // sphere (cospherical to rounding): most power tests are within the filter's error bound,
+    // and the coordinate differences are not doubles, so the full expansion path decides.
+    let mut rng = Rng(21);
+    let shaken: Vec<[f64; 3]> = lattice(4, 1.0)
+        .into_iter()
+        .map(|q| q.map(|c| c + 1.0 + (rng.f() - 0.5) * 1e-15))
+        .collect();
+    let w: Vec<f64> = vec![0.1; shaken.len()];
+    check(&shaken, &w, "shaken lattice");
+    let sphere: Vec<[f64; 3]> = (0..60)
+        .map(|_| {
+            let q = [rng.f() - 0.5, rng.f() - 0.5, rng.f() - 0.5];
+            let r = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+            q.map(|c| c / r)
+        })
+        .collect();
+    check(&sphere, &vec![0.0; sphere.len()], "points on a sphere");
+    // The sphere with its centre, carrying a weight that makes it nearly orthogonal to all.
+    let mut with_centre = sphere.clone();
+    with_centre.push([0.0; 3]);
+    let mut w = vec![0.5; sphere.len()];
+    w.push(0.5);
+    check(&with_centre, &w, "sphere + weighted centre");
+}
