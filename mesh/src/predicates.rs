@@ -37,6 +37,10 @@ const ORIENT2D_BOUND: f64 = 5.0 * EPS;
 /// 15, two balanced sums 17), with spare for the rounding of the bound itself.
 const POWER_BOUND: f64 = 19.0 * EPS;
 
+/// Components the stack stage of the power test holds (the worst case, 1344, would cost a
+/// large zeroed buffer per call; beyond this the heap expansion path takes over).
+const STAGE_B_CAPACITY: usize = 192;
+
 /// The rows other than r of four, in order.
 const OTHERS4: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
 /// The rows other than r of five, in order.
@@ -270,7 +274,9 @@ fn power_stage_b(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
         }
     }
     let mut tmp = [0.0; 48];
-    let mut acc = [0.0; 1400];
+    // Room for the lengths met in practice (lattices: a few components); larger ones go to the
+    // heap expansion path (`STAGE_B_CAPACITY`).
+    let mut acc = [0.0; STAGE_B_CAPACITY];
     let mut n = 0;
     for r in 0..4 {
         // M_r = det3 of the rows other than r: Z_p XY(q,s) − Z_q XY(p,s) + Z_s XY(p,q).
@@ -287,6 +293,9 @@ fn power_stage_b(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
         }
         // raw = Σ_r (−1)^(r+3) L_r M_r.
         let sign = if (r + 3) % 2 == 0 { 1.0 } else { -1.0 };
+        if n + 2 * mn * ln[r] > STAGE_B_CAPACITY {
+            return None;
+        }
         n = add_product_in_place(&mut acc, n, &m[..mn], &l[r][..ln[r]], sign, &mut tmp);
     }
     Some(sign_of(&acc[..n]))

@@ -38,22 +38,8 @@ struct Builder<'a> {
     stack: Vec<u32>,
     cavity: Vec<u32>,
     boundary: Vec<(u32, usize, u32)>,
-    /// Faces awaiting their partner across an edge: per-vertex lists keyed by the edge's lower
-    /// vertex (`vhead`, valid when `vhead_stamp` equals `link_stamp`).
-    links: Vec<Link>,
-    vhead: Vec<u32>,
-    vhead_stamp: Vec<u32>,
-    link_stamp: u32,
-}
-
-/// A cell face containing the apex, waiting for the other face through the same edge.
-#[derive(Clone, Copy)]
-struct Link {
-    /// The edge's higher vertex (the list is the lower vertex's).
-    other: u32,
-    tet: u32,
-    slot: u8,
-    next: u32,
+    /// The new cells of the current insertion, with the boundary face each was built on.
+    created: Vec<(u32, u32, usize)>,
 }
 
 /// Builds the regular triangulation; see `crate::regular_triangulation`.
@@ -170,10 +156,7 @@ impl<'a> Builder<'a> {
             stack: Vec::new(),
             cavity: Vec::new(),
             boundary: Vec::new(),
-            links: Vec::new(),
-            vhead: vec![NONE; n + 1],
-            vhead_stamp: vec![0; n + 1],
-            link_stamp: 0,
+            created: Vec::new(),
         }
     }
 
@@ -213,28 +196,35 @@ impl<'a> Builder<'a> {
             self.nbr[t0 as usize][k] = t;
             *slot = t;
         }
-        self.begin_links();
-        for &t in &outer {
-            self.push_links(t, self.inf);
+        // The infinite cells meet pairwise in faces through the infinite vertex.
+        for (i, &a) in outer.iter().enumerate() {
+            for &b in &outer[i + 1..] {
+                self.link_if_shared(a, b);
+            }
         }
         self.last = t0;
     }
 
-    /// Starts a new set of faces to pair.
-    fn begin_links(&mut self) {
-        self.link_stamp += 1;
-        self.links.clear();
+    /// Makes cells a and b neighbours if they share a face.
+    fn link_if_shared(&mut self, a: u32, b: u32) {
+        let (va, vb) = (self.tets[a as usize], self.tets[b as usize]);
+        let ia = (0..4).filter(|&i| !vb.contains(&va[i])).collect::<Vec<_>>();
+        let ib = (0..4).filter(|&i| !va.contains(&vb[i])).collect::<Vec<_>>();
+        if let ([i], [j]) = (ia.as_slice(), ib.as_slice()) {
+            self.nbr[a as usize][*i] = b;
+            self.nbr[b as usize][*j] = a;
+        }
     }
 
-    /// Pairs the three faces of cell t that contain `apex` with the faces through the same
-    /// edges seen before (each edge of a cavity boundary is shared by exactly two faces).
-    fn push_links(&mut self, t: u32, apex: u32) {
-        let v = self.tets[t as usize];
-        let k = v.iter().position(|&x| x == apex).unwrap_or(0);
-        for j in 0..4 {
-            if j == k {
-                continue;
-            }
+    /// The neighbour of new cell `nt` (built on the boundary face opposite slot k of cavity
+    /// cell c) across its face opposite slot j, which holds p and the edge e0e1 of the other two
+    /// slots: turn around e0e1 through the cavity, starting across c's face opposite j, until a
+    /// boundary face; the cell built on it is the neighbour (boundary faces of cavity cells point
+    /// to the cells built on them, `mark` tells those from cavity cells). Returns the cell and
+    /// the slot of its face shared with `nt`.
+    fn across_edge(&self, c: u32, k: usize, j: usize, in_c: u32) -> (u32, usize) {
+        let v = self.tets[c as usize];
+        let (e0, e1) = {
             let mut e = [0u32; 2];
             let mut m = 0;
             for (s, &x) in v.iter().enumerate() {
@@ -243,40 +233,29 @@ impl<'a> Builder<'a> {
                     m += 1;
                 }
             }
-            self.link_face(e[0].min(e[1]), e[0].max(e[1]), t, j);
-        }
-    }
-
-    fn link_face(&mut self, lo: u32, hi: u32, t: u32, j: usize) {
-        let l = lo as usize;
-        if self.vhead_stamp[l] != self.link_stamp {
-            self.vhead_stamp[l] = self.link_stamp;
-            self.vhead[l] = NONE;
-        }
-        let mut prev = NONE;
-        let mut cur = self.vhead[l];
-        while cur != NONE {
-            let e = self.links[cur as usize];
-            if e.other == hi {
-                self.nbr[e.tet as usize][e.slot as usize] = t;
-                self.nbr[t as usize][j] = e.tet;
-                if prev == NONE {
-                    self.vhead[l] = e.next;
-                } else {
-                    self.links[prev as usize].next = e.next;
-                }
-                return;
+            (e[0], e[1])
+        };
+        let mut cur = c;
+        let mut opp = j;
+        loop {
+            // x: the third vertex of the face crossed (besides e0, e1). The cell built on
+            // (cur, opp) keeps cur's slots, so its face through p, e0, e1 is opposite x; in a
+            // cavity cell, the next face around the edge is the one opposite x.
+            let cv = self.tets[cur as usize];
+            let xs = (0..4)
+                .find(|&s| s != opp && cv[s] != e0 && cv[s] != e1)
+                .unwrap_or(0);
+            let nxt = self.nbr[cur as usize][opp];
+            if self.mark[nxt as usize] != in_c {
+                return (nxt, xs);
             }
-            prev = cur;
-            cur = e.next;
+            let x = cv[xs];
+            opp = self.tets[nxt as usize]
+                .iter()
+                .position(|&y| y == x)
+                .unwrap_or(0);
+            cur = nxt;
         }
-        self.links.push(Link {
-            other: hi,
-            tet: t,
-            slot: j as u8,
-            next: self.vhead[l],
-        });
-        self.vhead[l] = (self.links.len() - 1) as u32;
     }
 
     fn is_infinite(&self, t: u32) -> Option<usize> {
@@ -425,9 +404,8 @@ impl<'a> Builder<'a> {
             }
         }
         // Cone every boundary face to p; the new cell keeps the orientation of the removed one.
-        self.begin_links();
         let mut first_finite = NONE;
-        let mut first_new = NONE;
+        self.created.clear();
         for bi in 0..self.boundary.len() {
             let (c, k, nb) = self.boundary[bi];
             let old = self.tets[c as usize];
@@ -439,9 +417,6 @@ impl<'a> Builder<'a> {
             let mut v = old;
             v[k] = p;
             let nt = self.alloc(v);
-            if first_new == NONE {
-                first_new = nt;
-            }
             self.nbr[nt as usize][k] = nb;
             if let Some(m) = self.nbr[nb as usize].iter().position(|&x| x == c) {
                 self.nbr[nb as usize][m] = nt;
@@ -449,7 +424,21 @@ impl<'a> Builder<'a> {
             if first_finite == NONE && !v.contains(&self.inf) {
                 first_finite = nt;
             }
-            self.push_links(nt, p);
+            self.created.push((nt, c, k));
+        }
+        // The boundary faces of the (dead) cavity cells now name the cells built on them.
+        for &(nt, c, k) in &self.created {
+            self.nbr[c as usize][k] = nt;
+        }
+        for ci in 0..self.created.len() {
+            let (nt, c, k) = self.created[ci];
+            for j in 0..4 {
+                if j != k && self.nbr[nt as usize][j] == NONE {
+                    let (other, slot) = self.across_edge(c, k, j, in_c);
+                    self.nbr[nt as usize][j] = other;
+                    self.nbr[other as usize][slot] = nt;
+                }
+            }
         }
         // Vertices of the removed cells that are not on the boundary are now redundant.
         for ci in 0..self.cavity.len() {
@@ -469,7 +458,7 @@ impl<'a> Builder<'a> {
         self.last = if first_finite != NONE {
             first_finite
         } else {
-            first_new
+            self.created[0].0
         };
     }
 
