@@ -15,6 +15,9 @@
 //! let t = regular_triangulation(&c, &[0.01; 5]).unwrap();
 //! assert_eq!(t.tets.len(), 2); // the bipyramid's two cells …
 //! assert_eq!(t.neighbours.iter().flatten().filter(|&&n| n == NONE).count(), 6); // … six hull faces
+//! assert_eq!(t.facets().filter(|f| f.2 != NONE).count(), 1); // … and one throat between them
+//! let pore = t.power_centres(&c, &[0.01; 5]);
+//! assert!((pore[0][0] - 0.5).abs() < 1e-12 || (pore[1][0] - 0.5).abs() < 1e-12);
 //! ```
 
 pub mod expansion;
@@ -39,6 +42,39 @@ pub struct Triangulation {
     pub neighbours: Vec<[u32; 4]>,
     /// Input indices absent from the triangulation (power-redundant, or duplicates), ascending.
     pub hidden: Vec<u32>,
+}
+
+impl Triangulation {
+    /// The vertices of the face of cell `t` opposite its slot `k`, ordered so that the
+    /// right-hand normal (b − a)×(c − a) points out of the cell (`geometry::FACE`).
+    pub fn face(&self, t: usize, k: usize) -> [u32; 3] {
+        let v = self.tets[t];
+        geometry::FACE[k].map(|s| v[s])
+    }
+
+    /// Every face once: (cell, slot, neighbour) with cell < neighbour for the interior faces
+    /// (the throats between two pores) and neighbour = `NONE` for the hull faces.
+    pub fn facets(&self) -> impl Iterator<Item = (usize, usize, u32)> + '_ {
+        self.neighbours.iter().enumerate().flat_map(|(t, nb)| {
+            (0..4)
+                .filter(move |&k| nb[k] == NONE || (t as u32) < nb[k])
+                .map(move |k| (t, k, nb[k]))
+        })
+    }
+
+    /// The power centre (pore centre) of every cell.
+    pub fn power_centres(&self, centres: &[[f64; 3]], weights: &[f64]) -> Vec<[f64; 3]> {
+        self.tets
+            .iter()
+            .map(|v| {
+                let [a, b, c, d] = v.map(|i| i as usize);
+                power_centre(
+                    centres[a], weights[a], centres[b], weights[b], centres[c], weights[c],
+                    centres[d], weights[d],
+                )
+            })
+            .collect()
+    }
 }
 
 /// Why no triangulation could be built.

@@ -118,6 +118,31 @@ pub fn validate(p: &[[f64; 3]], w: &[f64], t: &Triangulation) -> Result<Report, 
             return Err(format!("face {f:?} belongs to {} cells", owners.len()));
         }
     }
+    // A triangulated ball: Euler characteristic V − E + F − T = 1.
+    let mut edges = HashSet::new();
+    for tet in &t.tets {
+        for i in 0..4 {
+            for j in i + 1..4 {
+                edges.insert((tet[i].min(tet[j]), tet[i].max(tet[j])));
+            }
+        }
+    }
+    let vertices = used.iter().filter(|&&u| u).count() as i64;
+    let chi = vertices - edges.len() as i64 + faces.len() as i64 - t.tets.len() as i64;
+    if chi != 1 {
+        return Err(format!("Euler characteristic {chi}, not 1 (a ball)"));
+    }
+    // `facets` lists each face once, outward from its cell.
+    if t.facets().count() != faces.len() {
+        return Err("facets() does not list every face once".into());
+    }
+    for (c, k, _) in t.facets() {
+        let f = t.face(c, k).map(|v| p[v as usize]);
+        let apex = p[t.tets[c][k] as usize];
+        if orient3d(&f[0], &f[1], &f[2], &apex) >= 0 {
+            return Err(format!("face {k} of cell {c} is not oriented outwards"));
+        }
+    }
     for i in 0..n {
         if used[i] == hidden.contains(&(i as u32)) {
             return Err(format!(
