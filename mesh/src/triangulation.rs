@@ -20,9 +20,13 @@ const DEAD: u32 = u32::MAX - 1;
 /// The state of one construction: cells (finite and infinite), their neighbours, scratch
 /// buffers reused across insertions.
 struct Builder<'a> {
+    /// The distinct points, renumbered in insertion (Hilbert) order so that the cells of one
+    /// neighbourhood touch nearby memory; `orig` maps back to the input indices (which order
+    /// the symbolic perturbation).
     pts: &'a [[f64; 3]],
     w: &'a [f64],
-    /// Index of the infinite vertex (= the number of input points).
+    orig: &'a [u32],
+    /// Index of the infinite vertex (= the number of distinct points).
     inf: u32,
     tets: Vec<[u32; 4]>,
     nbr: Vec<[u32; 4]>,
@@ -63,17 +67,18 @@ pub fn build(centres: &[[f64; 3]], weights: &[f64]) -> Result<Triangulation, Mes
         return Err(MeshError::TooManyPoints { n });
     }
     let keyed = hilbert_keys(centres);
-    let (order, mut hidden) = unique_points(centres, weights, &keyed);
-    let first = initial_simplex(centres, &order).ok_or(MeshError::Flat)?;
-    let mut b = Builder::new(centres, weights);
-    b.hidden.append(&mut hidden);
+    let (orig, duplicates) = unique_points(centres, weights, &keyed);
+    let pts: Vec<[f64; 3]> = orig.iter().map(|&i| centres[i as usize]).collect();
+    let w: Vec<f64> = orig.iter().map(|&i| weights[i as usize]).collect();
+    let first = initial_simplex(&pts).ok_or(MeshError::Flat)?;
+    let mut b = Builder::new(&pts, &w, &orig);
     b.start(first);
-    for &v in &order {
+    for v in 0..pts.len() as u32 {
         if !first.contains(&v) {
             b.insert(v);
         }
     }
-    Ok(b.finish())
+    Ok(b.finish(duplicates))
 }
 
 /// Removes exact duplicates from the Hilbert-sorted points (equal points have equal keys, so
@@ -116,20 +121,21 @@ fn unique_points(p: &[[f64; 3]], w: &[f64], keyed: &[(u64, u32)]) -> (Vec<u32>, 
     (kept, hidden)
 }
 
-/// Four affinely independent points, the first ones found in insertion order; None if all the
-/// points are coplanar.
-fn initial_simplex(p: &[[f64; 3]], order: &[u32]) -> Option<[u32; 4]> {
+/// Four affinely independent points of the distinct points `p`, the first ones found in
+/// insertion order; None if all the points are coplanar.
+fn initial_simplex(p: &[[f64; 3]]) -> Option<[u32; 4]> {
     let pt = |i: u32| &p[i as usize];
-    let a = *order.first()?;
-    let b = *order.get(1)?;
-    let c = *order.iter().find(|&&c| {
+    let n = p.len() as u32;
+    if n < 4 {
+        return None;
+    }
+    let (a, b) = (0, 1);
+    let c = (2..n).find(|&c| {
         orient2d(pt(a), pt(b), pt(c), 0, 1) != 0
             || orient2d(pt(a), pt(b), pt(c), 1, 2) != 0
             || orient2d(pt(a), pt(b), pt(c), 2, 0) != 0
     })?;
-    let d = *order
-        .iter()
-        .find(|&&d| orient3d(pt(a), pt(b), pt(c), pt(d)) != 0)?;
+    let d = (2..n).find(|&d| orient3d(pt(a), pt(b), pt(c), pt(d)) != 0)?;
     if orient3d(pt(a), pt(b), pt(c), pt(d)) > 0 {
         Some([a, b, c, d])
     } else {
@@ -138,11 +144,12 @@ fn initial_simplex(p: &[[f64; 3]], order: &[u32]) -> Option<[u32; 4]> {
 }
 
 impl<'a> Builder<'a> {
-    fn new(pts: &'a [[f64; 3]], w: &'a [f64]) -> Self {
+    fn new(pts: &'a [[f64; 3]], w: &'a [f64], orig: &'a [u32]) -> Self {
         let n = pts.len();
         Builder {
             pts,
             w,
+            orig,
             inf: n as u32,
             tets: Vec::with_capacity(7 * n + 16),
             nbr: Vec::with_capacity(7 * n + 16),
@@ -164,7 +171,7 @@ impl<'a> Builder<'a> {
         WPoint {
             p: self.pts[v as usize],
             w: self.w[v as usize],
-            index: v,
+            index: self.orig[v as usize],
         }
     }
 
@@ -462,14 +469,15 @@ impl<'a> Builder<'a> {
         };
     }
 
-    /// The finite cells, renumbered, with infinite neighbours as `NONE`.
-    fn finish(mut self) -> Triangulation {
+    /// The finite cells, renumbered, with input vertex indices and infinite neighbours as
+    /// `NONE`; the hidden points (with the removed `duplicates`) as input indices.
+    fn finish(self, duplicates: Vec<u32>) -> Triangulation {
         let mut id = vec![NONE; self.tets.len()];
         let mut tets = Vec::new();
         for (t, v) in self.tets.iter().enumerate() {
             if v[0] != DEAD && !v.contains(&self.inf) {
                 id[t] = tets.len() as u32;
-                tets.push(*v);
+                tets.push(v.map(|x| self.orig[x as usize]));
             }
         }
         let mut neighbours = Vec::with_capacity(tets.len());
@@ -478,11 +486,13 @@ impl<'a> Builder<'a> {
                 neighbours.push(nb.map(|x| if x == NONE { NONE } else { id[x as usize] }));
             }
         }
-        self.hidden.sort_unstable();
+        let mut hidden: Vec<u32> = self.hidden.iter().map(|&x| self.orig[x as usize]).collect();
+        hidden.extend(duplicates);
+        hidden.sort_unstable();
         Triangulation {
             tets,
             neighbours,
-            hidden: self.hidden,
+            hidden,
         }
     }
 }

@@ -249,6 +249,49 @@ fn grains_with_six_virtual_wall_spheres_of_radius_1e6() {
     for v in n as u32..n as u32 + 6 {
         assert!(!t.hidden.contains(&v), "wall sphere {v} is a vertex");
     }
+    // The wall spheres are tangent to the box faces, so the box's interior is tiled by cells
+    // with a grain vertex: every grain is a vertex (no grain is swallowed by a wall sphere).
+    assert!(t.hidden.iter().all(|&v| (v as usize) < n));
+    assert!(
+        t.hidden.len() < n / 20,
+        "few grains hidden by their neighbours"
+    );
+}
+
+#[test]
+fn a_dense_polydisperse_packing_in_a_walled_box() {
+    // 1000 non-overlapping spheres (random sequential addition, radii ±10 %) and six wall
+    // spheres of radius 1e4 × the box: the PFV use case. Non-overlapping spheres are never
+    // redundant (each owns its centre in the power diagram).
+    let mut rng = Rng(17);
+    let r0 = 0.035;
+    let mut p: Vec<[f64; 3]> = Vec::new();
+    let mut r: Vec<f64> = Vec::new();
+    while p.len() < 1000 {
+        let ri = r0 * (0.9 + 0.2 * rng.f());
+        let c = [rng.f(), rng.f(), rng.f()].map(|x| ri + x * (1.0 - 2.0 * ri));
+        let free = p.iter().zip(&r).all(|(q, rq)| {
+            let d2: f64 = (0..3).map(|k| (q[k] - c[k]).powi(2)).sum();
+            d2 >= (ri + rq).powi(2)
+        });
+        if free {
+            p.push(c);
+            r.push(ri);
+        }
+    }
+    let mut w: Vec<f64> = r.iter().map(|x| x * x).collect();
+    let big = 1e4;
+    for axis in 0..3 {
+        for side in [-1.0, 1.0] {
+            let mut c = [0.5; 3];
+            c[axis] = 0.5 + side * (0.5 + big);
+            p.push(c);
+            w.push(big * big);
+        }
+    }
+    let t = regular_triangulation(&p, &w).unwrap();
+    validate(&p, &w, &t).unwrap();
+    assert!(t.hidden.is_empty(), "hidden: {:?}", t.hidden);
 }
 
 #[test]

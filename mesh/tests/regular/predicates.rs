@@ -71,8 +71,9 @@ fn power_test_near_a_sphere_is_exact_at_any_scale() {
     // a..d on the unit sphere, every weight W: the orthosphere is centred at 0 and e conflicts
     // iff |e|² < 1, exactly. e = (x0 + i·2⁻⁵³, y0 + j·2⁻⁵³, 0) near the
     // unit circle; |e|² − 1 is an integer in units of 2⁻¹⁰⁶ computed in i128. The same at
-    // scale 2⁴⁰ (weights × 2⁸⁰), the magnitude of virtual wall spheres.
-    for (scale_exp, weight) in [(0, 0.0), (0, 0.25), (40, 0.25)] {
+    // scale 2⁴⁰ (weights × 2⁸⁰), the magnitude of virtual wall spheres, and at 2⁻¹⁵⁰ (far below
+    // any physical length; the lifted determinant is then ~2⁻⁸⁵⁰, still a normal double).
+    for (scale_exp, weight) in [(0, 0.0), (0, 0.25), (40, 0.25), (-150, 0.25)] {
         let s = 2f64.powi(scale_exp);
         let wq = weight * s * s;
         let pt = |p: [f64; 3], index: u32| WPoint {
