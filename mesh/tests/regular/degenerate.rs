@@ -226,16 +226,8 @@ fn a_sphere_swallowed_by_a_huge_neighbour_is_hidden() {
     assert!(!t.hidden.contains(&30));
 }
 
-#[test]
-fn grains_with_six_virtual_wall_spheres_of_radius_1e6() {
-    // Yade's boundary spheres: a huge sphere behind each face of the box, tangent to it.
-    let mut rng = Rng(11);
-    let n = 300;
-    let mut p: Vec<[f64; 3]> = (0..n).map(|_| rng.point()).collect();
-    let mut w: Vec<f64> = (0..n)
-        .map(|_| (0.05 * (0.9 + 0.2 * rng.f())).powi(2))
-        .collect();
-    let big = 1e6;
+/// Yade's boundary spheres for the unit box: one of radius `big` behind each face, tangent to it.
+fn add_wall_spheres(p: &mut Vec<[f64; 3]>, w: &mut Vec<f64>, big: f64) {
     for axis in 0..3 {
         for side in [-1.0, 1.0] {
             let mut c = [0.5; 3];
@@ -244,6 +236,17 @@ fn grains_with_six_virtual_wall_spheres_of_radius_1e6() {
             w.push(big * big);
         }
     }
+}
+
+#[test]
+fn grains_with_six_virtual_wall_spheres_of_radius_1e6() {
+    let mut rng = Rng(11);
+    let n = 300;
+    let mut p: Vec<[f64; 3]> = (0..n).map(|_| rng.point()).collect();
+    let mut w: Vec<f64> = (0..n)
+        .map(|_| (0.05 * (0.9 + 0.2 * rng.f())).powi(2))
+        .collect();
+    add_wall_spheres(&mut p, &mut w, 1e6);
     let t = regular_triangulation(&p, &w).unwrap();
     validate(&p, &w, &t).unwrap();
     for v in n as u32..n as u32 + 6 {
@@ -280,15 +283,7 @@ fn a_dense_polydisperse_packing_in_a_walled_box() {
         }
     }
     let mut w: Vec<f64> = r.iter().map(|x| x * x).collect();
-    let big = 1e4;
-    for axis in 0..3 {
-        for side in [-1.0, 1.0] {
-            let mut c = [0.5; 3];
-            c[axis] = 0.5 + side * (0.5 + big);
-            p.push(c);
-            w.push(big * big);
-        }
-    }
+    add_wall_spheres(&mut p, &mut w, 1e4);
     let t = regular_triangulation(&p, &w).unwrap();
     validate(&p, &w, &t).unwrap();
     assert!(t.hidden.is_empty(), "hidden: {:?}", t.hidden);
