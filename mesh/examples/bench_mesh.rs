@@ -32,6 +32,20 @@ fn cpu_seconds() -> f64 {
         .map_or(0.0, |ns| ns * 1e-9)
 }
 
+/// The spheres and Yade's six boundary spheres of radius 1e6 behind the faces of the box.
+fn with_walls((mut p, mut w): (Vec<[f64; 3]>, Vec<f64>)) -> (Vec<[f64; 3]>, Vec<f64>) {
+    let big = 1e6;
+    for axis in 0..3 {
+        for side in [-1.0, 1.0] {
+            let mut c = [0.5; 3];
+            c[axis] = 0.5 + side * (0.5 + big);
+            p.push(c);
+            w.push(big * big);
+        }
+    }
+    (p, w)
+}
+
 /// A cubic lattice of about n equal spheres (every cell cospherical: the exact path's worst case).
 fn lattice(n: usize) -> (Vec<[f64; 3]>, Vec<f64>) {
     let k = (n as f64).cbrt().round() as usize;
@@ -48,17 +62,18 @@ fn lattice(n: usize) -> (Vec<[f64; 3]>, Vec<f64>) {
 }
 
 fn main() {
-    let cases: [(&str, usize, usize); 4] = [
+    let cases: [(&str, usize, usize); 5] = [
         ("random", 1900, 30),
+        ("walls", 1900, 30),
         ("random", 2000, 30),
         ("random", 20000, 5),
         ("lattice", 8000, 3),
     ];
     for (kind, n, reps) in cases {
-        let (p, w) = if kind == "random" {
-            spheres(n, 42)
-        } else {
-            lattice(n)
+        let (p, w) = match kind {
+            "random" => spheres(n, 42),
+            "walls" => with_walls(spheres(n, 42)),
+            _ => lattice(n),
         };
         let mut times = Vec::new();
         let mut cpu = Vec::new();

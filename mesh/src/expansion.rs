@@ -213,6 +213,23 @@ pub fn add_product_in_place(
     n
 }
 
+/// `add_product_in_place` when the result surely fits in `acc` and the scratch in `tmp`;
+/// None otherwise (the caller then takes a path without fixed capacity).
+#[inline]
+pub fn try_add_product(
+    acc: &mut [f64],
+    n: usize,
+    e: &[f64],
+    f: &[f64],
+    sign: f64,
+    tmp: &mut [f64],
+) -> Option<usize> {
+    if n + 2 * e.len() * f.len() > acc.len() || 2 * e.len() > tmp.len() {
+        return None;
+    }
+    Some(add_product_in_place(acc, n, e, f, sign, tmp))
+}
+
 /// The exact `a·d − b·c` of four doubles into `h` (at most 4 components); returns the length.
 #[inline]
 pub fn two_by_two_into(a: f64, d: f64, b: f64, c: f64, h: &mut [f64; 4]) -> usize {

@@ -23,7 +23,7 @@
 //! intermediate product overflows or underflows (see `expansion`).
 
 use crate::expansion::{
-    add_in_place, add_product_in_place, sign_of, two_by_two_into, two_diff, two_product, Expansion,
+    add_product_in_place, sign_of, try_add_product, two_by_two_into, two_diff, Expansion,
 };
 
 /// Unit roundoff of f64, 2⁻⁵³.
@@ -36,10 +36,6 @@ const ORIENT2D_BOUND: f64 = 5.0 * EPS;
 /// Filter of the power test: error order 17 (2×2 minors 4, 3×3 minors 8, lifts 6, lift × minor
 /// 15, two balanced sums 17), with spare for the rounding of the bound itself.
 const POWER_BOUND: f64 = 19.0 * EPS;
-
-/// Components the stack stage of the power test holds (the worst case, 1344, would cost a
-/// large zeroed buffer per call; beyond this the heap expansion path takes over).
-const STAGE_B_CAPACITY: usize = 192;
 
 /// The rows other than r of four, in order.
 const OTHERS4: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
@@ -84,55 +80,73 @@ fn shewchuk_orient3d(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], d: &[f64; 3]) -> 
     } else if det < -bound {
         -1
     } else {
-        orient3d_stage_b(a, b, c, d).unwrap_or_else(|| shewchuk_orient3d_exact(a, b, c, d))
+        shewchuk_orient3d_exact(a, b, c, d)
     }
 }
 
-/// The exact differences p − q of three coordinates, or None if one is not a double.
-#[inline]
-fn exact_diff(p: &[f64; 3], q: &[f64; 3]) -> Option<[f64; 3]> {
-    let mut r = [0.0; 3];
-    for k in 0..3 {
-        let (x, y) = two_diff(p[k], q[k]);
-        if y != 0.0 {
-            return None;
+/// An exact difference a − b: an expansion of at most two components.
+#[derive(Clone, Copy)]
+struct Diff {
+    v: [f64; 2],
+    n: usize,
+}
+
+impl Diff {
+    #[inline]
+    fn new(a: f64, b: f64) -> Self {
+        let (x, y) = two_diff(a, b);
+        let mut d = Diff { v: [0.0; 2], n: 0 };
+        for c in [y, x] {
+            if c != 0.0 {
+                d.v[d.n] = c;
+                d.n += 1;
+            }
         }
-        r[k] = x;
+        d
     }
-    Some(r)
+
+    #[inline]
+    fn s(&self) -> &[f64] {
+        &self.v[..self.n]
+    }
 }
 
-/// Exact sign of det[a − d; b − d; c − d] on the stack when the nine differences are doubles
-/// (always for lattice-like inputs): three 2×2 minors of ≤ 4 components, scaled and summed.
-fn orient3d_stage_b(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], d: &[f64; 3]) -> Option<i32> {
-    let (ad, bd, cd) = (exact_diff(a, d)?, exact_diff(b, d)?, exact_diff(c, d)?);
-    let mut acc = [0.0; 32];
-    let mut tmp = [0.0; 8];
-    let mut m = [0.0; 4];
-    let mut n = 0;
-    for (z, p, q) in [(ad[2], bd, cd), (bd[2], cd, ad), (cd[2], ad, bd)] {
-        // z · (p_x q_y − q_x p_y)
-        let k = two_by_two_into(p[0], q[1], q[0], p[1], &mut m);
-        n = add_product_in_place(&mut acc, n, &m[..k], &[z], 1.0, &mut tmp);
-    }
-    Some(sign_of(&acc[..n]))
+/// The exact differences p − q of three coordinates.
+#[inline]
+fn diffs(p: &[f64; 3], q: &[f64; 3]) -> [Diff; 3] {
+    [
+        Diff::new(p[0], q[0]),
+        Diff::new(p[1], q[1]),
+        Diff::new(p[2], q[2]),
+    ]
 }
 
-/// The exact sign of det[a − d; b − d; c − d].
+/// The exact 2×2 minor p_u q_v − q_u p_v of exact differences (≤ 16 components) into h.
+#[inline]
+fn minor_into(p: &[Diff; 3], q: &[Diff; 3], u: usize, v: usize, h: &mut [f64; 16]) -> usize {
+    let mut tmp = [0.0; 4];
+    let n = add_product_in_place(h, 0, p[u].s(), q[v].s(), 1.0, &mut tmp);
+    add_product_in_place(h, n, q[u].s(), p[v].s(), -1.0, &mut tmp)
+}
+
+/// The exact sign of det[a − d; b − d; c − d], on the stack: three 2×2 minors (≤ 16
+/// components) scaled by the z differences (≤ 64) and summed (≤ 192) — never more.
 pub(crate) fn shewchuk_orient3d_exact(
     a: &[f64; 3],
     b: &[f64; 3],
     c: &[f64; 3],
     d: &[f64; 3],
 ) -> i32 {
-    let r = |p: &[f64; 3]| {
-        [
-            Expansion::diff(p[0], d[0]),
-            Expansion::diff(p[1], d[1]),
-            Expansion::diff(p[2], d[2]),
-        ]
-    };
-    det3_exact(&r(a), &r(b), &r(c)).sign()
+    let (ad, bd, cd) = (diffs(a, d), diffs(b, d), diffs(c, d));
+    let mut acc = [0.0; 192];
+    let mut tmp = [0.0; 32];
+    let mut m = [0.0; 16];
+    let mut n = 0;
+    for (z, p, q) in [(ad[2], &bd, &cd), (bd[2], &cd, &ad), (cd[2], &ad, &bd)] {
+        let k = minor_into(p, q, 0, 1, &mut m);
+        n = add_product_in_place(&mut acc, n, &m[..k], z.s(), 1.0, &mut tmp);
+    }
+    sign_of(&acc[..n])
 }
 
 /// det of three rows of exact numbers, expanded along the last column.
@@ -224,79 +238,72 @@ pub fn power_det_sign(q: &[WPoint; 4], e: &WPoint) -> i32 {
     } else if det < -bound {
         -1
     } else {
-        power_stage_b(q, e).unwrap_or_else(|| power_det_exact(q, e).sign())
+        power_exact_stack(q, e).unwrap_or_else(|| power_det_exact(q, e).sign())
     }
 }
 
-/// The exact lift |x|² − dw of exact differences x and weight difference dw (≤ 7 components).
-#[inline]
-fn lift_into(x: &[f64; 3], dw: f64, h: &mut [f64; 8]) -> usize {
-    let mut n = 0;
-    for &c in x {
-        let (hi, lo) = two_product(c, c);
-        n = add_in_place(h, n, &[lo, hi]);
-    }
-    add_in_place(h, n, &[-dw])
-}
-
-/// The rows of a lifted determinant translated to e — exact differences x_i − e and lifts
-/// |x_i − e|² − (w_i − w_e) (≤ 7 components) — or None if a difference is not a double.
+/// The rows of a lifted determinant translated to e: the exact differences x_i − e and the
+/// exact lifts |x_i − e|² − (w_i − w_e) (≤ 26 components each).
 #[allow(clippy::type_complexity)]
 fn exact_rows<const N: usize>(
     q: &[WPoint; N],
     e: &WPoint,
-) -> Option<([[f64; 3]; N], [[f64; 8]; N], [usize; N])> {
-    let mut x = [[0.0; 3]; N];
-    let mut l = [[0.0; 8]; N];
+) -> ([[Diff; 3]; N], [[f64; 32]; N], [usize; N]) {
+    let mut x = [[Diff { v: [0.0; 2], n: 0 }; 3]; N];
+    let mut l = [[0.0; 32]; N];
     let mut ln = [0usize; N];
+    let mut tmp = [0.0; 4];
     for i in 0..N {
-        x[i] = exact_diff(&q[i].p, &e.p)?;
-        let (dw, tail) = two_diff(q[i].w, e.w);
-        if tail != 0.0 {
-            return None;
+        x[i] = diffs(&q[i].p, &e.p);
+        let mut n = 0;
+        for d in &x[i] {
+            n = add_product_in_place(&mut l[i], n, d.s(), d.s(), 1.0, &mut tmp);
         }
-        ln[i] = lift_into(&x[i], dw, &mut l[i]);
+        let dw = Diff::new(q[i].w, e.w);
+        for &c in dw.s() {
+            n = crate::expansion::grow_in_place(&mut l[i], n, -c);
+        }
+        ln[i] = n;
     }
-    Some((x, l, ln))
+    (x, l, ln)
 }
 
-/// The exact sign of the lifted determinant on the stack when the coordinate and weight
-/// differences are doubles: 2×2 minors (≤ 4 components), 3×3 minors (≤ 24), lifts (≤ 7),
-/// the determinant (≤ 1344).
-fn power_stage_b(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
-    let (x, l, ln) = exact_rows(q, e)?;
-    // xy[i][j] = X_i Y_j − X_j Y_i.
-    let mut xy = [[[0.0; 4]; 4]; 4];
+/// Components the stack accumulators of the power and coplanar tests hold (and, for the 3×3
+/// minors, `MINOR_CAPACITY`); an evaluation that could need more goes to the heap expansion
+/// path. Small buffers keep the per-call zeroing cheap (lattices call the exact path often);
+/// the lengths met in practice are a few components to a few tens.
+const STACK_CAPACITY: usize = 256;
+const MINOR_CAPACITY: usize = 64;
+
+/// The exact sign of the lifted determinant on the stack: 2×2 minors (≤ 16 components), 3×3
+/// minors (≤ 192), lifts (≤ 26), the determinant — None if it could outgrow `STACK_CAPACITY`.
+fn power_exact_stack(q: &[WPoint; 4], e: &WPoint) -> Option<i32> {
+    let (x, l, ln) = exact_rows(q, e);
+    let mut xy = [[[0.0; 16]; 4]; 4];
     let mut xyn = [[0usize; 4]; 4];
     for i in 0..4 {
         for j in i + 1..4 {
-            xyn[i][j] = two_by_two_into(x[i][0], x[j][1], x[j][0], x[i][1], &mut xy[i][j]);
+            xyn[i][j] = minor_into(&x[i], &x[j], 0, 1, &mut xy[i][j]);
         }
     }
-    let mut tmp = [0.0; 48];
-    // Room for the lengths met in practice (lattices: a few components); larger ones go to the
-    // heap expansion path (`STAGE_B_CAPACITY`).
-    let mut acc = [0.0; STAGE_B_CAPACITY];
+    let mut tmp = [0.0; 2 * MINOR_CAPACITY];
+    let mut acc = [0.0; STACK_CAPACITY];
+    let mut m = [0.0; MINOR_CAPACITY];
     let mut n = 0;
     for r in 0..4 {
         // M_r = det3 of the rows other than r: Z_p XY(q,s) − Z_q XY(p,s) + Z_s XY(p,q).
-        let o: Vec<usize> = (0..4).filter(|&k| k != r).collect();
-        let (p, qq, s) = (o[0], o[1], o[2]);
-        let mut m = [0.0; 24];
+        let [p, qq, s] = OTHERS4[r];
         let mut mn = 0;
         for (z, i, j, sign) in [
             (x[p][2], qq, s, 1.0),
             (x[qq][2], p, s, -1.0),
             (x[s][2], p, qq, 1.0),
         ] {
-            mn = add_product_in_place(&mut m, mn, &xy[i][j][..xyn[i][j]], &[z], sign, &mut tmp);
+            mn = try_add_product(&mut m, mn, &xy[i][j][..xyn[i][j]], z.s(), sign, &mut tmp)?;
         }
         // raw = Σ_r (−1)^(r+3) L_r M_r.
         let sign = if (r + 3) % 2 == 0 { 1.0 } else { -1.0 };
-        if n + 2 * mn * ln[r] > STAGE_B_CAPACITY {
-            return None;
-        }
-        n = add_product_in_place(&mut acc, n, &m[..mn], &l[r][..ln[r]], sign, &mut tmp);
+        n = try_add_product(&mut acc, n, &m[..mn], &l[r][..ln[r]], sign, &mut tmp)?;
     }
     Some(sign_of(&acc[..n]))
 }
@@ -375,7 +382,7 @@ pub fn coplanar_power_side(t: &[WPoint; 3], p: &WPoint) -> i32 {
     // the 3-D lift; the linear part of the translated lift drops out because all four points lie
     // in one plane through p.
     let mut s =
-        coplanar_stage_b(t, p, u, v).unwrap_or_else(|| coplanar_det_exact(t, p, u, v).sign());
+        coplanar_exact_stack(t, p, u, v).unwrap_or_else(|| coplanar_det_exact(t, p, u, v).sign());
     if s == 0 {
         // det(ε) = det − Σ ε_i (−1)^(i+2) O2(others): first non-zero gives (−1)^(i+1) O2.
         let pts = [t[0], t[1], t[2], *p];
@@ -394,22 +401,22 @@ pub fn coplanar_power_side(t: &[WPoint; 3], p: &WPoint) -> i32 {
     s * o_abc
 }
 
-/// The coplanar determinant det3 of rows (U, V, L), on the stack when the differences are
-/// doubles: L_0 UV(1,2) − L_1 UV(0,2) + L_2 UV(0,1) (≤ 168 components).
-fn coplanar_stage_b(t: &[WPoint; 3], p: &WPoint, u: usize, v: usize) -> Option<i32> {
-    let (x, l, ln) = exact_rows(t, p)?;
-    let mut acc = [0.0; 192];
-    let mut tmp = [0.0; 16];
-    let mut m = [0.0; 4];
+/// The coplanar determinant det3 of rows (U, V, L) on the stack:
+/// L_0 UV(1,2) − L_1 UV(0,2) + L_2 UV(0,1); None if it could outgrow `STACK_CAPACITY`.
+fn coplanar_exact_stack(t: &[WPoint; 3], p: &WPoint, u: usize, v: usize) -> Option<i32> {
+    let (x, l, ln) = exact_rows(t, p);
+    let mut acc = [0.0; STACK_CAPACITY];
+    let mut tmp = [0.0; 32];
+    let mut m = [0.0; 16];
     let mut n = 0;
     for (r, i, j, sign) in [(0, 1, 2, 1.0), (1, 0, 2, -1.0), (2, 0, 1, 1.0)] {
-        let k = two_by_two_into(x[i][u], x[j][v], x[j][u], x[i][v], &mut m);
-        n = add_product_in_place(&mut acc, n, &m[..k], &l[r][..ln[r]], sign, &mut tmp);
+        let k = minor_into(&x[i], &x[j], u, v, &mut m);
+        n = try_add_product(&mut acc, n, &m[..k], &l[r][..ln[r]], sign, &mut tmp)?;
     }
     Some(sign_of(&acc[..n]))
 }
 
-/// The coplanar determinant in full expansion arithmetic.
+/// The coplanar determinant in full expansion arithmetic./// The coplanar determinant in full expansion arithmetic.
 fn coplanar_det_exact(t: &[WPoint; 3], p: &WPoint, u: usize, v: usize) -> Expansion {
     let rows: Vec<[Expansion; 3]> = t
         .iter()
@@ -465,16 +472,30 @@ mod tests {
 
     #[test]
     fn stack_exact_paths_agree_with_the_expansion_paths() {
-        // Small integers (exact differences, many exact zeros), scaled by 2^±30.
+        // Small integers (exact differences, many exact zeros) scaled by 2^±30, and the same
+        // shifted by 0.1 and by 1e6 so that the differences are not doubles.
         let mut s = 7u64;
         let mut zeros = 0;
-        for round in 0..4000 {
+        for round in 0..6000 {
             let sc = [1.0, 2f64.powi(30), 2f64.powi(-30)][round % 3];
-            let mut pt = || [lcg(&mut s) * sc, lcg(&mut s) * sc, lcg(&mut s) * sc];
+            let shift = [0.0, 0.1, 1e6][(round / 3) % 3];
+            let mut pt = || {
+                [
+                    lcg(&mut s) * sc + shift,
+                    lcg(&mut s) * sc,
+                    lcg(&mut s) * sc - shift,
+                ]
+            };
             let (a, b, c, d, e) = (pt(), pt(), pt(), pt(), pt());
-            let o = orient3d_stage_b(&a, &b, &c, &d).unwrap();
-            assert_eq!(o, shewchuk_orient3d_exact(&a, &b, &c, &d));
-            let w = |s: &mut u64| (lcg(s) + 4.0).abs() * sc * sc;
+            let heap = |a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], d: &[f64; 3]| {
+                let r = |p: &[f64; 3]| [0, 1, 2].map(|k| Expansion::diff(p[k], d[k]));
+                det3_exact(&r(a), &r(b), &r(c)).sign()
+            };
+            assert_eq!(
+                shewchuk_orient3d_exact(&a, &b, &c, &d),
+                heap(&a, &b, &c, &d)
+            );
+            let w = |s: &mut u64| (lcg(s) + 4.0).abs() * sc * sc + shift;
             let q = [
                 wp(a, w(&mut s), 0),
                 wp(b, w(&mut s), 1),
@@ -482,25 +503,16 @@ mod tests {
                 wp(d, w(&mut s), 3),
             ];
             let ew = wp(e, w(&mut s), 4);
-            let fast = power_stage_b(&q, &ew).unwrap();
+            let fast = power_exact_stack(&q, &ew).unwrap();
             assert_eq!(fast, power_det_exact(&q, &ew).sign(), "round {round}");
             zeros += (fast == 0) as usize;
             let tri = [q[0], q[1], q[2]];
             assert_eq!(
-                coplanar_stage_b(&tri, &ew, 0, 1).unwrap(),
+                coplanar_exact_stack(&tri, &ew, 0, 1).unwrap(),
                 coplanar_det_exact(&tri, &ew, 0, 1).sign()
             );
         }
         assert!(zeros > 5, "exact zeros must occur ({zeros})");
-        // Inexact differences are left to the expansion path.
-        assert_eq!(
-            orient3d_stage_b(&[0.1, 0.0, 0.0], &[1e20, 0.0, 0.0], &[0.0; 3], &[0.0; 3]),
-            Some(0)
-        );
-        assert_eq!(
-            orient3d_stage_b(&[1.0, 0.0, 0.0], &[0.0; 3], &[0.0; 3], &[1e-20, 0.0, 0.0]),
-            None
-        );
     }
 
     #[test]

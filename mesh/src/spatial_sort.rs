@@ -22,15 +22,7 @@ pub fn hilbert_keys(points: &[[f64; 3]]) -> Vec<(u64, u32)> {
 }
 
 fn keys_of(points: &[[f64; 3]], ids: &[u32]) -> Vec<(u64, u32)> {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for &i in ids.iter() {
-        let p = points[i as usize];
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
+    let (lo, hi) = bulk_box(points, ids);
     let cells = ((1u64 << BITS) - 1) as f64;
     let scale: Vec<f64> = (0..3)
         .map(|k| {
@@ -55,6 +47,34 @@ fn keys_of(points: &[[f64; 3]], ids: &[u32]) -> Vec<(u64, u32)> {
         .collect();
     keyed.sort_unstable();
     keyed
+}
+
+/// Fraction of the points on each side of each axis left out of the box the curve is laid
+/// over (`bulk_box`), so that a few far outliers — the virtual wall spheres of radius ~1e6
+/// grains — do not squeeze all the others into one cell of the curve.
+const OUTLIER_FRACTION: f64 = 0.005;
+
+/// The box of the bulk of the points: per axis, from the `OUTLIER_FRACTION` quantile to the
+/// (1 − `OUTLIER_FRACTION`) one (the full range below 200 points). Points outside are
+/// clamped onto its faces.
+fn bulk_box(points: &[[f64; 3]], ids: &[u32]) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [0.0; 3];
+    let mut hi = [0.0; 3];
+    let n = ids.len();
+    if n == 0 {
+        return (lo, hi);
+    }
+    let cut = (OUTLIER_FRACTION * n as f64) as usize;
+    let mut c: Vec<f64> = Vec::with_capacity(n);
+    for k in 0..3 {
+        c.clear();
+        c.extend(ids.iter().map(|&i| points[i as usize][k]));
+        let (_, l, _) = c.select_nth_unstable_by(cut, f64::total_cmp);
+        lo[k] = *l;
+        let (_, h, _) = c.select_nth_unstable_by(n - 1 - cut, f64::total_cmp);
+        hi[k] = *h;
+    }
+    (lo, hi)
 }
 
 /// The position along the Hilbert curve of the cell with integer coordinates `x` (Skilling 2004,
@@ -122,6 +142,27 @@ mod tests {
             let d: u32 = (0..3).map(|k| w[0].1[k].abs_diff(w[1].1[k])).sum();
             assert_eq!(d, 1, "{:?} -> {:?}", w[0].1, w[1].1);
         }
+    }
+
+    #[test]
+    fn far_outliers_do_not_collapse_the_order() {
+        // 1000 points on a 10×10×10 grid and six points 1e6 away: the grid still gets 1000
+        // distinct keys (a box over all the points would put the grid in one cell of the curve).
+        let mut pts: Vec<[f64; 3]> = (0..1000)
+            .map(|i| [(i % 10) as f64, ((i / 10) % 10) as f64, (i / 100) as f64])
+            .collect();
+        for k in 0..3 {
+            for s in [-1e6, 1e6] {
+                let mut p = [4.5; 3];
+                p[k] = s;
+                pts.push(p);
+            }
+        }
+        let keys = hilbert_keys(&pts);
+        let mut grid: Vec<u64> = keys.iter().filter(|k| k.1 < 1000).map(|k| k.0).collect();
+        grid.sort_unstable();
+        grid.dedup();
+        assert_eq!(grid.len(), 1000);
     }
 
     #[test]
