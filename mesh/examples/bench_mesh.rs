@@ -5,6 +5,7 @@
 //!
 //! `cargo run --release -p rheocal-mesh --example bench_mesh`
 
+use rheocal_mesh::geometry::boundary_spheres;
 use rheocal_mesh::regular_triangulation;
 use std::time::Instant;
 
@@ -34,14 +35,9 @@ fn cpu_seconds() -> f64 {
 
 /// The spheres and Yade's six boundary spheres of radius 1e6 behind the faces of the box.
 fn with_walls((mut p, mut w): (Vec<[f64; 3]>, Vec<f64>)) -> (Vec<[f64; 3]>, Vec<f64>) {
-    let big = 1e6;
-    for axis in 0..3 {
-        for side in [-1.0, 1.0] {
-            let mut c = [0.5; 3];
-            c[axis] = 0.5 + side * (0.5 + big);
-            p.push(c);
-            w.push(big * big);
-        }
+    for (c, wc) in boundary_spheres([0.0; 3], [1.0; 3], 1e6) {
+        p.push(c);
+        w.push(wc);
     }
     (p, w)
 }

@@ -91,6 +91,28 @@ pub fn triangle_angle(at: P, b: P, c: P) -> f64 {
     norm(cross(u, v)).atan2(dot(u, v))
 }
 
+/// Yade's virtual boundary spheres for the box [lo, hi] (Chareyre et al. 2012): one sphere of
+/// radius `radius` behind each face, tangent to it from outside, centred on the face's normal
+/// through the box centre; order −x, +x, −y, +y, −z, +z. Returns (centre, weight = radius²).
+/// A radius of 1e3–1e6 box sizes makes the walls' facets nearly planar.
+pub fn boundary_spheres(lo: P, hi: P, radius: f64) -> [(P, f64); 6] {
+    let mid = [
+        0.5 * (lo[0] + hi[0]),
+        0.5 * (lo[1] + hi[1]),
+        0.5 * (lo[2] + hi[2]),
+    ];
+    std::array::from_fn(|i| {
+        let (axis, upper) = (i / 2, i % 2 == 1);
+        let mut c = mid;
+        c[axis] = if upper {
+            hi[axis] + radius
+        } else {
+            lo[axis] - radius
+        };
+        (c, radius * radius)
+    })
+}
+
 /// The face of a tetrahedron opposite vertex slot k, as slots ordered so that the face normal
 /// (right-hand rule) points out of the cell: `FACE[k]`.
 pub const FACE: [[usize; 3]; 4] = [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]];
@@ -151,6 +173,19 @@ mod tests {
             [-1.0, -1.0, 1.0],
         );
         assert!((solid_angle(a, b, c, d) - (23.0f64 / 27.0).acos()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn boundary_spheres_touch_the_box_faces() {
+        let (lo, hi) = ([0.0, -1.0, 2.0], [1.0, 3.0, 2.5]);
+        let s = boundary_spheres(lo, hi, 1e3);
+        for (i, (c, w)) in s.iter().enumerate() {
+            let axis = i / 2;
+            let face = if i % 2 == 1 { hi[axis] } else { lo[axis] };
+            // Tangent: the distance from the centre to the face plane is the radius.
+            assert!(((c[axis] - face).abs() - w.sqrt()).abs() < 1e-12);
+            assert_eq!((c[axis] > face), i % 2 == 1);
+        }
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! validator) or the error it must be.
 
 use crate::support::{hull_volume, validate, Rng};
+use rheocal_mesh::geometry::boundary_spheres;
 use rheocal_mesh::{regular_triangulation, MeshError};
 
 fn lattice(k: usize, h: f64) -> Vec<[f64; 3]> {
@@ -228,13 +229,9 @@ fn a_sphere_swallowed_by_a_huge_neighbour_is_hidden() {
 
 /// Yade's boundary spheres for the unit box: one of radius `big` behind each face, tangent to it.
 fn add_wall_spheres(p: &mut Vec<[f64; 3]>, w: &mut Vec<f64>, big: f64) {
-    for axis in 0..3 {
-        for side in [-1.0, 1.0] {
-            let mut c = [0.5; 3];
-            c[axis] = 0.5 + side * (0.5 + big);
-            p.push(c);
-            w.push(big * big);
-        }
+    for (c, wc) in boundary_spheres([0.0; 3], [1.0; 3], big) {
+        p.push(c);
+        w.push(wc);
     }
 }
 
