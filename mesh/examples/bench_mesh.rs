@@ -65,7 +65,12 @@ fn main() {
         ("random", 20000, 5),
         ("lattice", 8000, 3),
     ];
+    // `BENCH_CASE=walls` (for example) runs one case only, for profiling.
+    let only = std::env::var("BENCH_CASE").ok();
     for (kind, n, reps) in cases {
+        if only.as_deref().is_some_and(|o| o != kind) {
+            continue;
+        }
         let (p, w) = match kind {
             "random" => spheres(n, 42),
             "walls" => with_walls(spheres(n, 42)),

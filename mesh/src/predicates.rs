@@ -194,7 +194,31 @@ pub fn orient2d(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], u: usize, v: usize) ->
 
 /// Sign of the unperturbed lifted determinant det4[[i − e, |i − e|² − w_i + w_e]] over the rows
 /// i = a, b, c, d (equal to the 5×5 lifted determinant with rows [x, y, z, |x|² − w, 1]).
+///
+/// The floating-point filter translates to the lightest of the five points rather than to e:
+/// the 5×5 determinant is the same (up to the sign (−1)^k of the row k taken as origin), and a
+/// virtual wall sphere (weight ~1e12 grain², 1e6 grains away) as origin would make all four
+/// rows huge and nearly equal, so that the filter could never certify the sign.
 pub fn power_det_sign(q: &[WPoint; 4], e: &WPoint) -> i32 {
+    let rows = [&q[0], &q[1], &q[2], &q[3], e];
+    let mut k = 4;
+    for i in 0..4 {
+        if rows[i].w < rows[k].w {
+            k = i;
+        }
+    }
+    let o = OTHERS5[k].map(|i| rows[i]);
+    match power_filter(&o, rows[k]) {
+        Some(s) if k % 2 == 0 => s,
+        Some(s) => -s,
+        None => power_exact_stack(q, e).unwrap_or_else(|| power_det_exact(q, e).sign()),
+    }
+}
+
+/// The floating-point det4[[i − e, |i − e|² − w_i + w_e]] of the rows q with its error bound:
+/// its sign when the bound certifies it.
+#[inline]
+fn power_filter(q: &[&WPoint; 4], e: &WPoint) -> Option<i32> {
     let mut x = [0.0; 4];
     let mut y = [0.0; 4];
     let mut z = [0.0; 4];
@@ -234,11 +258,11 @@ pub fn power_det_sign(q: &[WPoint; 4], e: &WPoint) -> i32 {
     let perm = (la[1] * p1 + la[0] * p0) + (la[3] * p3 + la[2] * p2);
     let bound = POWER_BOUND * perm;
     if det > bound {
-        1
+        Some(1)
     } else if det < -bound {
-        -1
+        Some(-1)
     } else {
-        power_exact_stack(q, e).unwrap_or_else(|| power_det_exact(q, e).sign())
+        None
     }
 }
 
@@ -513,6 +537,34 @@ mod tests {
             );
         }
         assert!(zeros > 5, "exact zeros must occur ({zeros})");
+    }
+
+    #[test]
+    fn the_filter_agrees_with_the_exact_sign_whatever_the_origin() {
+        // Random grains and wall spheres (weight 1e12 at 1e6): the filtered sign, taken from
+        // the lightest point as origin, equals the exact one.
+        let mut s = 99u64;
+        let mut f = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for round in 0..3000 {
+            let mut pts: Vec<WPoint> = (0..5)
+                .map(|i| wp([f(), f(), f()], 0.001 * f(), i))
+                .collect();
+            let wall = round % 6;
+            if wall < 5 {
+                pts[wall].p[wall % 3] += 1e6;
+                pts[wall].w = 1e12;
+            }
+            let q = [pts[0], pts[1], pts[2], pts[3]];
+            assert_eq!(
+                power_det_sign(&q, &pts[4]),
+                power_det_exact(&q, &pts[4]).sign()
+            );
+        }
     }
 
     #[test]
