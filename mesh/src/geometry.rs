@@ -32,6 +32,7 @@ fn norm(a: P) -> f64 {
 /// |x − p_i|² − w_i to all four — the orthocentre of the cell, the vertex of the power diagram
 /// dual to the tetrahedron (the pore centre of PFV). Solved relative to `a` by Cramer's rule:
 /// 2 (p_i − a)·(x − a) = |p_i − a|² − w_i + w_a, i = b, c, d. Non-finite for a flat tetrahedron.
+#[allow(clippy::too_many_arguments)] // the brief's API: four (point, weight) pairs
 pub fn power_centre(a: P, wa: f64, b: P, wb: f64, c: P, wc: f64, d: P, wd: f64) -> P {
     let (ba, ca, da) = (sub(b, a), sub(c, a), sub(d, a));
     let rb = dot(ba, ba) - wb + wa;
@@ -147,8 +148,8 @@ mod tests {
             [0.0, 0.0, 1.0],
             0.3,
         );
-        for k in 0..3 {
-            assert!((o[k] - 0.5).abs() < 1e-15);
+        for c in o {
+            assert!((c - 0.5).abs() < 1e-15);
         }
     }
 

@@ -496,3 +496,74 @@ impl<'a> Builder<'a> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Does the cell t contain point p (closed), or lie beyond p's hull face if infinite?
+    fn holds(b: &Builder, t: u32, p: u32) -> bool {
+        match b.is_infinite(t) {
+            Some(i) => b.orient_with(t, i, p) > 0,
+            None => (0..4).all(|k| b.orient_with(t, k, p) >= 0),
+        }
+    }
+
+    #[test]
+    fn the_walk_and_its_scan_guard_locate_every_query() {
+        // The walk's step limit guards against a cycle (impossible in a regular triangulation
+        // with exact predicates); the scan it falls back to must locate as well as the walk.
+        let mut s = 3u64;
+        let mut f = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let n = 300;
+        let mut pts: Vec<[f64; 3]> = (0..n).map(|_| [f(), f(), f()]).collect();
+        let mut w: Vec<f64> = (0..n).map(|_| 0.001 * f()).collect();
+        // Queries inside and outside the hull, appended as extra (not inserted) points.
+        for _ in 0..200 {
+            pts.push([3.0 * f() - 1.0, 3.0 * f() - 1.0, 3.0 * f() - 1.0]);
+            w.push(0.0);
+        }
+        let orig: Vec<u32> = (0..pts.len() as u32).collect();
+        // Insert the first n only.
+        let mut b = Builder::new(&pts, &w, &orig);
+        let first = initial_simplex(&pts[..n]).unwrap();
+        b.start(first);
+        for v in 0..n as u32 {
+            if !first.contains(&v) {
+                b.insert(v);
+            }
+        }
+        for q in n as u32..pts.len() as u32 {
+            let t = b.locate(q);
+            assert!(holds(&b, t, q), "walk: query {q}");
+            let t = b.locate_by_scan(q);
+            assert!(holds(&b, t, q), "scan: query {q}");
+        }
+    }
+
+    #[test]
+    fn error_messages_are_one_line() {
+        for e in [
+            MeshError::TooFewPoints { n: 2 },
+            MeshError::Flat,
+            MeshError::NonFinite { index: 7 },
+            MeshError::WeightCount {
+                centres: 5,
+                weights: 4,
+            },
+            MeshError::TooManyPoints { n: 5_000_000_000 },
+        ] {
+            let m = e.to_string();
+            assert!(!m.contains('\n') && !m.is_empty(), "{m}");
+        }
+        assert_eq!(
+            MeshError::NonFinite { index: 7 }.to_string(),
+            "point 7 has a non-finite coordinate or weight"
+        );
+    }
+}

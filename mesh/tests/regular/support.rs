@@ -143,11 +143,11 @@ pub fn validate(p: &[[f64; 3]], w: &[f64], t: &Triangulation) -> Result<Report, 
             return Err(format!("face {k} of cell {c} is not oriented outwards"));
         }
     }
-    for i in 0..n {
-        if used[i] == hidden.contains(&(i as u32)) {
+    for (i, &u) in used.iter().enumerate() {
+        if u == hidden.contains(&(i as u32)) {
             return Err(format!(
                 "vertex {i} is {} and {}",
-                if used[i] { "used" } else { "unused" },
+                if u { "used" } else { "unused" },
                 if hidden.contains(&(i as u32)) {
                     "hidden"
                 } else {
