@@ -291,12 +291,8 @@ impl<'a> Builder<'a> {
                 if o != 0 {
                     return o > 0;
                 }
-                let f: Vec<WPoint> = v
-                    .iter()
-                    .filter(|&&x| x != self.inf)
-                    .map(|&x| self.wp(x))
-                    .collect();
-                coplanar_power_side(&[f[0], f[1], f[2]], &self.wp(p)) > 0
+                let f = [(i + 1) % 4, (i + 2) % 4, (i + 3) % 4].map(|s| self.wp(v[s]));
+                coplanar_power_side(&f, &self.wp(p)) > 0
             }
             None => {
                 let q = [self.wp(v[0]), self.wp(v[1]), self.wp(v[2]), self.wp(v[3])];
