@@ -26,6 +26,8 @@ pub mod predicates;
 pub mod spatial_sort;
 mod triangulation;
 
+pub use triangulation::{MAX_COORDINATE, MAX_WEIGHT};
+
 pub use geometry::{power_centre, solid_angle, tet_volume};
 
 /// "No cell": the neighbour across a convex-hull face.
@@ -90,6 +92,12 @@ pub enum MeshError {
     WeightCount { centres: usize, weights: usize },
     /// More points than 32-bit vertex indices can number.
     TooManyPoints { n: usize },
+    /// A coordinate beyond `MAX_COORDINATE` or a weight beyond `MAX_WEIGHT` (1e60, 1e120):
+    /// the exact predicates' products could overflow.
+    OutOfRange { index: usize },
+    /// The construction met an inconsistency that exact predicates exclude (a cavity that is
+    /// not a ball); reported instead of looping — a bug if it ever appears in range.
+    Inconsistent,
 }
 
 impl std::fmt::Display for MeshError {
@@ -111,6 +119,14 @@ impl std::fmt::Display for MeshError {
             MeshError::TooManyPoints { n } => {
                 write!(f, "{n} points exceed the 32-bit vertex index range")
             }
+            MeshError::OutOfRange { index } => write!(
+                f,
+                "point {index} has a coordinate beyond ±1e60 or a weight beyond ±1e120"
+            ),
+            MeshError::Inconsistent => write!(
+                f,
+                "internal inconsistency in the triangulation (a conflict region is not a ball)"
+            ),
         }
     }
 }

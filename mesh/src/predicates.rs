@@ -20,7 +20,12 @@
 //! differs from the exact one by at most γ_k × (the same circuit on absolute values), γ_k ≈ kε
 //! with k the error order of the circuit (sums add one, products add the orders plus one; the
 //! first differences of exact inputs count one). Exact for any finite doubles as long as no
-//! intermediate product overflows or underflows (see `expansion`).
+//! intermediate product overflows or underflows (see `expansion`): `regular_triangulation`
+//! rejects |coordinates| > 1e60 (`MAX_COORDINATE`); underflow needs all the differences of
+//! one test below ~1e-60, far from any physical length.
+//!
+//! Exact path: first on the stack (differences as ≤ 2-component expansions, fixed-size
+//! buffers), then — only if a fixed buffer could overflow — heap expansions.
 
 use crate::expansion::{
     add_product_in_place, sign_of, try_add_product, two_by_two_into, two_diff, Expansion,

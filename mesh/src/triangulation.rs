@@ -14,6 +14,13 @@ use crate::predicates::{coplanar_power_side, orient2d, orient3d, power_side, WPo
 use crate::spatial_sort::hilbert_keys;
 use crate::{MeshError, Triangulation, NONE};
 
+/// Largest |coordinate| accepted: the exact predicates multiply up to five coordinate
+/// differences (degree 5 with the lift), which must not overflow a double (~1e308); 1e60 leaves
+/// room for the expansions' products. Any physical length in SI units is far below.
+pub const MAX_COORDINATE: f64 = 1e60;
+/// Largest |weight| accepted (weights are squared lengths).
+pub const MAX_WEIGHT: f64 = 1e120;
+
 /// Marks a free cell slot (its first vertex).
 const DEAD: u32 = u32::MAX - 1;
 
@@ -62,6 +69,9 @@ pub fn build(centres: &[[f64; 3]], weights: &[f64]) -> Result<Triangulation, Mes
         if !(centres[i].iter().all(|c| c.is_finite()) && weights[i].is_finite()) {
             return Err(MeshError::NonFinite { index: i });
         }
+        if centres[i].iter().any(|c| c.abs() > MAX_COORDINATE) || weights[i].abs() > MAX_WEIGHT {
+            return Err(MeshError::OutOfRange { index: i });
+        }
     }
     if n >= (u32::MAX - 2) as usize {
         return Err(MeshError::TooManyPoints { n });
@@ -75,7 +85,7 @@ pub fn build(centres: &[[f64; 3]], weights: &[f64]) -> Result<Triangulation, Mes
     b.start(first);
     for v in 0..pts.len() as u32 {
         if !first.contains(&v) {
-            b.insert(v);
+            b.insert(v)?;
         }
     }
     Ok(b.finish(duplicates))
@@ -229,7 +239,7 @@ impl<'a> Builder<'a> {
     /// boundary face; the cell built on it is the neighbour (boundary faces of cavity cells point
     /// to the cells built on them, `mark` tells those from cavity cells). Returns the cell and
     /// the slot of its face shared with `nt`.
-    fn across_edge(&self, c: u32, k: usize, j: usize, in_c: u32) -> (u32, usize) {
+    fn across_edge(&self, c: u32, k: usize, j: usize, in_c: u32) -> Option<(u32, usize)> {
         let v = self.tets[c as usize];
         let (e0, e1) = {
             let mut e = [0u32; 2];
@@ -244,7 +254,9 @@ impl<'a> Builder<'a> {
         };
         let mut cur = c;
         let mut opp = j;
-        loop {
+        // At most one step per cavity cell: more means the cavity is not a ball, which exact
+        // predicates exclude; the cap turns that into an error instead of an endless loop.
+        for _ in 0..=self.cavity.len() {
             // x: the third vertex of the face crossed (besides e0, e1). The cell built on
             // (cur, opp) keeps cur's slots, so its face through p, e0, e1 is opposite x; in a
             // cavity cell, the next face around the edge is the one opposite x.
@@ -254,7 +266,7 @@ impl<'a> Builder<'a> {
                 .unwrap_or(0);
             let nxt = self.nbr[cur as usize][opp];
             if self.mark[nxt as usize] != in_c {
-                return (nxt, xs);
+                return Some((nxt, xs));
             }
             let x = cv[xs];
             opp = self.tets[nxt as usize]
@@ -263,6 +275,7 @@ impl<'a> Builder<'a> {
                 .unwrap_or(0);
             cur = nxt;
         }
+        None
     }
 
     fn is_infinite(&self, t: u32) -> Option<usize> {
@@ -371,12 +384,12 @@ impl<'a> Builder<'a> {
         fallback
     }
 
-    fn insert(&mut self, p: u32) {
+    fn insert(&mut self, p: u32) -> Result<(), MeshError> {
         let t = self.locate(p);
         if !self.conflict(t, p) {
             self.hidden.push(p);
             self.last = t;
-            return;
+            return Ok(());
         }
         self.stamp += 1;
         let in_c = 2 * self.stamp;
@@ -437,7 +450,9 @@ impl<'a> Builder<'a> {
             let (nt, c, k) = self.created[ci];
             for j in 0..4 {
                 if j != k && self.nbr[nt as usize][j] == NONE {
-                    let (other, slot) = self.across_edge(c, k, j, in_c);
+                    let (other, slot) = self
+                        .across_edge(c, k, j, in_c)
+                        .ok_or(MeshError::Inconsistent)?;
                     self.nbr[nt as usize][j] = other;
                     self.nbr[other as usize][slot] = nt;
                 }
@@ -463,6 +478,7 @@ impl<'a> Builder<'a> {
         } else {
             self.created[0].0
         };
+        Ok(())
     }
 
     /// The finite cells, renumbered, with input vertex indices and infinite neighbours as
@@ -531,7 +547,7 @@ mod tests {
         b.start(first);
         for v in 0..n as u32 {
             if !first.contains(&v) {
-                b.insert(v);
+                b.insert(v).unwrap();
             }
         }
         for q in n as u32..pts.len() as u32 {
@@ -553,6 +569,8 @@ mod tests {
                 weights: 4,
             },
             MeshError::TooManyPoints { n: 5_000_000_000 },
+            MeshError::OutOfRange { index: 3 },
+            MeshError::Inconsistent,
         ] {
             let m = e.to_string();
             assert!(!m.contains('\n') && !m.is_empty(), "{m}");
