@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The source folders of the workspace's crates, relative to the root package.
-const CRATE_SOURCES: [&str; 3] = ["src", "laws/src", "calibrate/src"];
+const CRATE_SOURCES: [&str; 4] = ["src", "laws/src", "calibrate/src", "mesh/src"];
 
 /// Every `.rs` file under `dir` (relative to `root`), path → text.
 fn read_tree(root: &Path, dir: &str, out: &mut BTreeMap<String, String>) {
