@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 /// Yade's FlowEngine uses 3/20 instead; the sheet flags the value as one to validate).
 pub const ROLLING_PREFACTOR_SEED: f64 = 1.5;
 /// Second rolling-torque coefficient of seed 000 eq. 5 (sheet §1.4), multiplies (h/a) ln(a/h).
-const ROLLING_LINEAR_COEF: f64 = 63.0 / 500.0;
+pub(crate) const ROLLING_LINEAR_COEF: f64 = 63.0 / 500.0;
 /// Default gap cut-off in mean radii when a scene gives none (issue 6: "a fraction of the
 /// mean radius").
 pub const DEFAULT_CUTOFF: f64 = 0.5;

@@ -16,6 +16,7 @@ pub mod cohesion;
 pub mod cohesion_jkr;
 pub mod cohesion_sjkr;
 pub mod composed;
+pub mod lubricated_lanes;
 pub mod lubricated_pair;
 pub mod lubrication;
 pub mod maxwell;

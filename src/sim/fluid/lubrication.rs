@@ -3,36 +3,40 @@
 //! the non-touching near neighbours), the per-pair Maxwell history of the normal force
 //! (seed 000 eqs. 10–11, `contact::maxwell`), and the kernel that evaluates the normal and
 //! tangential lubrication forces and the rolling/twisting torques of every pair with surface
-//! gap h < cutoff·a (`contact::lubricated_pair`), in parallel with the contact list.
+//! gap h < cutoff·a (`lubrication_kernel`, the law lane by lane `contact::lubricated_lanes`),
+//! in parallel with the contact list.
 //!
 //! It is a `Coupling` of the step (`coupling`): the step calls it after each contact-list
 //! build and before each re-sort, and asks it for its loads, stress parts and time-step
 //! bounds; its state goes into checkpoints through `save`/`restore`.
 //!
-//! Pairs of this list reuse the contact list's arrays, so `integrate::gather` sums them into
-//! per-particle loads (added to the step's coupling loads): `force` is the force on i; the two torques are encoded exactly as
-//! lever = (T_i + T_j)/(R_i + R_j) and roll = T_i − R_i·lever, so that the gather's
-//! R_i·lever + roll = T_i and R_j·lever − roll = T_j. `xi` holds the Maxwell normal force as a
+//! The kernel sums the per-particle loads as the dry contact pass does (row totals on i,
+//! deferred reactions on j, `step::loads`), added to the step's coupling loads. Pairs of
+//! this list reuse the contact list's arrays (what re-sorts and checkpoints carry): `force`
+//! is the force on i; the two torques are encoded as lever = (T_i + T_j)/(R_i + R_j) and
+//! roll = T_i − R_i·lever, so that `integrate::gather`'s R_i·lever + roll = T_i and
+//! R_j·lever − roll = T_j. `xi` holds the Maxwell normal force as a
 //! vector f·n on i (its sign flips with the pair's orientation, like the force). The history
 //! is carried across rebuilds and re-sorts keyed by the global particle ids (a sorted merge),
 //! so this stage never touches the contact list's own carry-over.
 //!
 //! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
-//! lubrication forces, reduced per fixed chunk of pairs (deterministic whatever the threads).
+//! lubrication forces, reduced per fixed chunk of rows (deterministic whatever the threads).
 
+use super::lubrication_kernel::film_chunk;
 use crate::sim::base::params::{ElasticModel, NormalLubricationScheme, SimParams};
 use crate::sim::base::vec3::*;
-use crate::sim::contact::lubricated_pair::{LubricatedNormal, LubricationSums, PairState};
+use crate::sim::contact::lubricated_pair::{LubricatedNormal, LubricationSums};
 use crate::sim::contact::lubrication::Lubrication;
-use crate::sim::contact::lubrication::LubricationResponse;
 use crate::sim::contact::maxwell::MaxwellNormal;
 use crate::sim::neighbour::saved::{state_codec, SavedPairs};
-use crate::sim::neighbour::{PairList, PairsMut};
+use crate::sim::neighbour::PairList;
 use crate::sim::state::world::World;
 use crate::sim::step::coupling::{
     lightest_sphere, Coupling, CouplingStress, LoadsMut, COUPLING_DT_SAFETY,
 };
-use crate::sim::step::integrate::gather;
+use crate::sim::step::loads::ParticleLoads;
+use crate::sim::step::row_chunks::{run_chunks, ChunkTargets, ROW_CHUNK};
 use bincode::Options;
 use rayon::prelude::*;
 
@@ -113,6 +117,8 @@ pub struct LubricationStage {
     /// Listing distance beyond the cut-off (the contact list's Verlet skin), m.
     pub margin: f64,
     partial: Vec<LubricationTotals>,
+    /// Per-particle lubrication loads of the last evaluation and the kernel's reactions.
+    loads: ParticleLoads,
     carried: Vec<CarriedFilm>,
     /// `carried` holds the history of the current pairs (saved before a re-sort).
     saved: bool,
@@ -148,6 +154,7 @@ impl LubricationStage {
             scheme,
             margin,
             partial: Vec::new(),
+            loads: ParticleLoads::default(),
             carried: Vec::new(),
             saved: false,
             totals: LubricationTotals::default(),
@@ -213,15 +220,18 @@ impl LubricationStage {
     }
 
     fn forces_with<const MAXWELL: bool>(&mut self, w: &World, dt: f64) {
-        let m = self.list.len();
-        let chunks = m.div_ceil(LUB_PAIR_CHUNK);
+        let n = w.len();
+        let chunks = n.div_ceil(ROW_CHUNK);
         self.partial.resize(chunks, LubricationTotals::default());
+        self.loads.prepare(n, chunks);
         let law = &self.law;
-        self.list.pairs_mut().0.par_ranges(
-            LUB_PAIR_CHUNK,
-            &mut self.partial,
-            &|pairs, out: &mut LubricationTotals| *out = chunk::<MAXWELL>(law, w, pairs, dt),
-        );
+        let (pairs, rows) = self.list.pairs_mut();
+        assert_eq!(rows.len(), n + 1, "a film list of this world");
+        let targets = ChunkTargets::all(pairs, &mut self.loads, &mut self.partial);
+        run_chunks(rows, targets, &|pairs, out| {
+            film_chunk::<MAXWELL>(law, w, rows, pairs, out, dt)
+        });
+        self.loads.scatter();
         let mut total = LubricationTotals::default();
         for p in &self.partial {
             total.add(p);
@@ -229,20 +239,27 @@ impl LubricationStage {
         self.totals = total;
     }
 
-    /// Add each particle's lubrication force and torque of the last evaluation to `loads`,
-    /// summed over its pairs in a fixed order (`integrate::gather`), parallel over particles.
+    /// Add each particle's lubrication force and torque of the last evaluation to `loads`
+    /// (summed by the kernel in a fixed order: row pairs, then reactions in chunk order).
     pub fn add_pair_loads(&self, w: &World, loads: LoadsMut<'_>) {
-        let list = &self.list;
+        assert!(
+            loads.force.len() == w.len() && self.loads.force.len() == w.len(),
+            "lubrication loads of this world"
+        );
         loads
             .force
             .par_iter_mut()
             .zip(loads.torque.par_iter_mut())
-            .enumerate()
+            .zip(
+                self.loads
+                    .force
+                    .par_iter()
+                    .zip(self.loads.torque.par_iter()),
+            )
             .with_min_len(LOAD_MIN_LEN)
-            .for_each(|(i, (f, t))| {
-                let (fi, ti) = gather(list, w.radius[i], i);
-                *f = add(*f, fi);
-                *t = add(*t, ti);
+            .for_each(|((f, t), (fl, tl))| {
+                *f = add(*f, *fl);
+                *t = add(*t, *tl);
             });
     }
 }
@@ -338,88 +355,8 @@ impl Coupling for LubricationStage {
     }
 }
 
-/// Pairs per reduction chunk of the lubrication kernel (fixed: the reduction order must not
-/// depend on the threads).
-pub const LUB_PAIR_CHUNK: usize = 2048;
 /// Particles per parallel task of the load passes (amortises rayon's task overhead).
 const LOAD_MIN_LEN: usize = 256;
-
-/// ∂f/∂δ of the normal element over one step: ν(1 − e^{−k_n Δt/ν})/Δt for the Maxwell
-/// update (→ k_n when the film is stiff, ν/Δt when it is soft), ν/Δt for the explicit dashpot.
-#[inline(always)]
-fn step_stiffness<const MAXWELL: bool>(law: &LubricatedNormal, nu: f64, dt: f64) -> f64 {
-    if MAXWELL {
-        -nu * (-law.maxwell.stiffness * dt / nu).exp_m1() / dt
-    } else {
-        nu / dt
-    }
-}
-
-/// One chunk of lubrication pairs (`MAXWELL`: the visco-elastic element, else explicit).
-fn chunk<const MAXWELL: bool>(
-    law: &LubricatedNormal,
-    w: &World,
-    pairs: PairsMut,
-    dt: f64,
-) -> LubricationTotals {
-    let mut sums = LubricationTotals::default();
-    let lub = &law.lubrication;
-    let m = pairs.len();
-    assert_eq!(
-        pairs.roll.len(),
-        m,
-        "the lubrication list keeps the torques"
-    );
-    for p in 0..m {
-        let (i, j) = (pairs.i[p] as usize, pairs.j[p] as usize);
-        let l = w.cell.min_image(sub(w.pos[i], w.pos[j]));
-        let (ri, rj) = (w.radius[i], w.radius[j]);
-        let a = 0.5 * (ri + rj);
-        let d = norm2(l).sqrt();
-        if !lub.in_range(d - ri - rj, a) {
-            if pairs.xi[p] != [0.0; 3] || pairs.force[p] != [0.0; 3] {
-                pairs.xi[p] = [0.0; 3];
-                pairs.force[p] = [0.0; 3];
-                pairs.lever[p] = [0.0; 3];
-                pairs.touching[p] = false;
-                pairs.roll[p] = [0.0; 3];
-            }
-            continue;
-        }
-        let state = PairState {
-            l,
-            r_i: ri,
-            r_j: rj,
-            v_i: w.vel[i],
-            v_j: w.vel[j],
-            w_i: w.omega[i],
-            w_j: w.omega[j],
-            shear_rate: w.shear_rate,
-        };
-        let k = state.kinematics();
-        let (resp, f, nu): (LubricationResponse, f64, f64) = if MAXWELL {
-            let u = lub.gap(law.maxwell.fluid_gap(k.h, dot(pairs.xi[p], k.n)), a);
-            let nu = lub.normal_resistance(a, u);
-            let (resp, f) = law.respond(&k, dot(pairs.xi[p], k.n), dt);
-            (resp, f, nu)
-        } else {
-            let nu = lub.normal_resistance(a, lub.gap(k.h, a));
-            let resp = lub.respond(&k, None);
-            (resp, dot(resp.normal, k.n), nu)
-        };
-        pairs.xi[p] = scale(k.n, f);
-        pairs.force[p] = add(resp.normal, resp.shear);
-        let lever = scale(add(resp.torque_i, resp.torque_j), 1.0 / (ri + rj));
-        pairs.lever[p] = lever;
-        pairs.roll[p] = axpy(resp.torque_i, -ri, lever);
-        sums.split.add_pair(&resp, l);
-        let k_step = step_stiffness::<MAXWELL>(law, nu, dt);
-        sums.stiffness_yy += k_step * k.n[1] * k.n[1] * l[1] * l[1];
-        sums.stiffness_iso += k_step * d * d;
-        sums.pairs += 1.0;
-    }
-    sums
-}
 
 /// Pairs of one particle that may sit at the roughness gap at once, where the explicit
 /// resistances (tangential force, rolling and twisting torques) are largest. Every pair adds

@@ -13,15 +13,15 @@ use crate::sim::base::vec3::*;
 use crate::sim::contact::ContactLaw;
 use crate::sim::neighbour::{PairList, PairsMut};
 use crate::sim::state::world::World;
-use crate::sim::step::loads::{ParticleLoads, Reaction, ReactionList};
+use crate::sim::step::loads::{ParticleLoads, Reaction};
 use crate::sim::step::pair_batch::{
     get3, lanes_of, respond_lanes, KinematicsLanes, PairInput, ResponseLanes, LANES,
 };
+use crate::sim::step::row_chunks::{run_chunks, ChunkTargets, RowLoads};
 
-/// Particles per force chunk: a chunk computes the pairs of a contiguous range of rows, owns
-/// the loads of its rows' first members and defers the reactions (see `loads`). Fixed: the
-/// summation order must not depend on the threads.
-pub const ROW_CHUNK: usize = 256;
+/// Particles per force chunk (`row_chunks`): a chunk computes the pairs of a contiguous range
+/// of rows, owns the loads of its rows' first members and defers the reactions (see `loads`).
+pub use crate::sim::step::row_chunks::ROW_CHUNK;
 
 /// Contact sums over one chunk of pairs (and, once reduced, over the whole list).
 #[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
@@ -129,113 +129,16 @@ fn pair_forces_with<L: ContactLaw, const FULL: bool>(
     let (pairs, rows) = list.pairs_mut();
     assert!(rows.len() == n + 1 && (!L::ROLLING || pairs.roll.len() == pairs.len()));
     loads.prepare(n, chunks);
-    let targets = ChunkTargets {
-        first_chunk: 0,
-        pairs,
-        force: &mut loads.force,
-        torque: &mut loads.torque,
-        reactions: &mut loads.reactions,
-        partial,
-        group_shift: loads.group_shift,
-    };
-    run_chunks::<L, FULL>(law, w, rows, targets, dt);
+    let targets = ChunkTargets::all(pairs, loads, partial);
+    run_chunks(rows, targets, &|pairs, out| {
+        chunk::<L, FULL>(law, w, rows, pairs, out, dt)
+    });
     loads.scatter();
     let mut total = ContactSums::default();
     for p in partial.iter() {
         total.add(p);
     }
     total
-}
-
-/// A run of consecutive force chunks and the outputs they own: the pairs of their rows
-/// (contiguous, the list being sorted by i), their rows' loads, reaction lists and sums.
-struct ChunkTargets<'a> {
-    first_chunk: usize,
-    pairs: PairsMut<'a>,
-    force: &'a mut [V3],
-    torque: &'a mut [V3],
-    reactions: &'a mut [ReactionList],
-    partial: &'a mut [ContactSums],
-    group_shift: u32,
-}
-
-/// Compute the chunks of `t`, halving the run between two rayon tasks until one chunk is
-/// left (no per-step allocation; each chunk's work and outputs are the same whichever
-/// thread takes it).
-fn run_chunks<L: ContactLaw, const FULL: bool>(
-    law: &L,
-    w: &World,
-    rows: &[u32],
-    t: ChunkTargets,
-    dt: f64,
-) {
-    let count = t.partial.len();
-    if count == 0 {
-        return;
-    }
-    if count == 1 {
-        let out_rows = RowLoads {
-            first: t.first_chunk * ROW_CHUNK,
-            force: t.force,
-            torque: t.torque,
-            reactions: &mut t.reactions[0],
-            group_shift: t.group_shift,
-        };
-        t.partial[0] = chunk::<L, FULL>(law, w, rows, t.pairs, out_rows, dt);
-        return;
-    }
-    let (a, b) = t.split(count / 2, rows);
-    rayon::join(
-        || run_chunks::<L, FULL>(law, w, rows, a, dt),
-        || run_chunks::<L, FULL>(law, w, rows, b, dt),
-    );
-}
-
-impl<'a> ChunkTargets<'a> {
-    /// The first `half` chunks and the rest.
-    fn split(self, half: usize, rows: &[u32]) -> (ChunkTargets<'a>, ChunkTargets<'a>) {
-        let (first_row, mid_row) = (
-            self.first_chunk * ROW_CHUNK,
-            (self.first_chunk + half) * ROW_CHUNK,
-        );
-        let (pairs_a, pairs_b) = self
-            .pairs
-            .split_at((rows[mid_row] - rows[first_row]) as usize);
-        let (force_a, force_b) = self.force.split_at_mut(half * ROW_CHUNK);
-        let (torque_a, torque_b) = self.torque.split_at_mut(half * ROW_CHUNK);
-        let (reactions_a, reactions_b) = self.reactions.split_at_mut(half);
-        let (partial_a, partial_b) = self.partial.split_at_mut(half);
-        let a = ChunkTargets {
-            first_chunk: self.first_chunk,
-            pairs: pairs_a,
-            force: force_a,
-            torque: torque_a,
-            reactions: reactions_a,
-            partial: partial_a,
-            group_shift: self.group_shift,
-        };
-        let b = ChunkTargets {
-            first_chunk: self.first_chunk + half,
-            pairs: pairs_b,
-            force: force_b,
-            torque: torque_b,
-            reactions: reactions_b,
-            partial: partial_b,
-            group_shift: self.group_shift,
-        };
-        (a, b)
-    }
-}
-
-/// Where one chunk's rows put their loads: the totals of rows `first..first + force.len()`
-/// and the reactions on the second members.
-struct RowLoads<'a> {
-    first: usize,
-    force: &'a mut [V3],
-    torque: &'a mut [V3],
-    reactions: &'a mut ReactionList,
-    /// Target group of particle j: `j >> group_shift` (see `loads`).
-    group_shift: u32,
 }
 
 /// What the kernel keeps of a touching pair while it waits in a batch (the lane's geometry

@@ -1,5 +1,6 @@
 //! One time step and nothing else (rapier-like): the pipeline of timed stages (`pipeline`),
-//! the contact pass (`forces`, its lane batches `pair_batch`, its load store `loads`), the
+//! the contact pass (`forces`, its lane batches `pair_batch`, its load store `loads`, the
+//! row chunks it shares with the lubrication films `row_chunks`), the
 //! couplings' plug (`coupling`), body forces (`body_force`), integration (`integrate`), the
 //! contact time step (`timestep`) and the blow-up guard (`blowup`). The step never imports
 //! a coupling or a cell kind: couplings plug in through `coupling::Coupling`.
@@ -14,4 +15,5 @@ pub mod integrate;
 pub mod loads;
 pub mod pair_batch;
 pub mod pipeline;
+pub mod row_chunks;
 pub mod timestep;

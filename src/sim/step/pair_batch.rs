@@ -8,8 +8,8 @@
 use crate::sim::base::vec3::*;
 use crate::sim::contact::{ContactLaw, EffectiveMass, PairKinematics};
 
-/// Contacts per batch.
-pub const LANES: usize = 8;
+use crate::sim::base::lanes::set3;
+pub use crate::sim::base::lanes::{get3, L1, L3, LANES};
 
 /// Lanes a law's batches use: `LANES`, or one for the laws that look up a per-species table
 /// for each pair (cohesion, mixtures of materials): their lane loop does not vectorise, and
@@ -21,23 +21,6 @@ pub const fn lanes_of<L: ContactLaw>() -> usize {
     } else {
         LANES
     }
-}
-
-/// Lane-major storage of one f64 per lane.
-pub type L1 = [f64; LANES];
-/// Lane-major storage of a vector per lane (component, lane).
-pub type L3 = [[f64; LANES]; 3];
-
-/// Lane k of a lane-major vector.
-#[inline(always)]
-pub fn get3(a: &L3, k: usize) -> V3 {
-    [a[0][k], a[1][k], a[2][k]]
-}
-#[inline(always)]
-fn set3(a: &mut L3, k: usize, v: V3) {
-    a[0][k] = v[0];
-    a[1][k] = v[1];
-    a[2][k] = v[2];
 }
 
 /// The inputs of a batch: each lane's geometry, the relative velocities of its centres, the

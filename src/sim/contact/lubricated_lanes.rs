@@ -1,0 +1,326 @@
+//! Lubricated pairs in batches of `LANES`, laid out lane by lane (issue 22): the same law as
+//! `LubricatedNormal::respond` (Maxwell normal element, seed 000 eqs. 10–11) or the explicit
+//! dashpot, with the tangential force and the rolling and twisting torques of
+//! `Lubrication::respond_at_gap` (seed 000 eqs. 3–9), written as one branch-free loop over the
+//! lanes so that it compiles to vector instructions: the logarithms and the Maxwell
+//! relaxation come from `base::lanes` (`ln`, `exp_m1_nonpositive`), taken once per pair and
+//! shared by the terms (ln(a/u) by the rolling and twisting torques and the Jeffrey–Onishi
+//! force; e^{−k_n Δt/ν} − 1 by the force update and its one-step stiffness), and the variant
+//! switches (tangential law, rolling, twisting) become per-run coefficients. Each lane agrees
+//! with the pair-at-a-time law to a few ulps (test below), not bit for bit.
+
+use super::lubricated_pair::LubricatedNormal;
+use super::lubrication::{TangentialLubrication, ROLLING_LINEAR_COEF};
+use crate::sim::base::lanes::{exp_m1_nonpositive, get3, ln, set3, L1, L3, LANES};
+use crate::sim::base::vec3::*;
+use std::f64::consts::PI;
+
+/// One lubricated pair as the kernel hands it to a batch (n from j to i, velocities
+/// peculiar, as in `lubricated_pair::PairState`).
+#[derive(Clone, Copy, Debug)]
+pub struct FilmInput {
+    /// Minimum-image branch l = r_i − r_j and |l|², m and m².
+    pub l: V3,
+    pub r2: f64,
+    pub ri: f64,
+    pub rj: f64,
+    /// v_i − v_j (peculiar), m/s, and the spins, 1/s.
+    pub dv: V3,
+    pub wi: V3,
+    pub wj: V3,
+    /// The stored Maxwell force as a vector f·n on i, N.
+    pub xi: V3,
+}
+
+/// The inputs of a batch, lane-major.
+#[derive(Clone, Copy, Default)]
+pub struct FilmLanes {
+    l: L3,
+    r2: L1,
+    ri: L1,
+    rj: L1,
+    dv: L3,
+    wi: L3,
+    wj: L3,
+    xi: L3,
+}
+
+impl FilmLanes {
+    /// Put one pair into lane k.
+    #[inline(always)]
+    pub fn set(&mut self, k: usize, p: &FilmInput) {
+        set3(&mut self.l, k, p.l);
+        self.r2[k] = p.r2;
+        self.ri[k] = p.ri;
+        self.rj[k] = p.rj;
+        set3(&mut self.dv, k, p.dv);
+        set3(&mut self.wi, k, p.wi);
+        set3(&mut self.wj, k, p.wj);
+        set3(&mut self.xi, k, p.xi);
+    }
+
+    /// Fill lanes `from..LANES` with copies of lane 0 (a partial batch computes whole lanes;
+    /// the copies are discarded).
+    #[inline(always)]
+    pub fn pad(&mut self, from: usize) {
+        let p = FilmInput {
+            l: get3(&self.l, 0),
+            r2: self.r2[0],
+            ri: self.ri[0],
+            rj: self.rj[0],
+            dv: get3(&self.dv, 0),
+            wi: get3(&self.wi, 0),
+            wj: get3(&self.wj, 0),
+            xi: get3(&self.xi, 0),
+        };
+        for k in from..LANES {
+            self.set(k, &p);
+        }
+    }
+}
+
+/// The outputs of a batch, lane-major: the normal force on i (also the Maxwell force to
+/// store), the tangential force on i, the torques on i and j about their centres, the same
+/// torques as the pair slot encodes them (lever = (T_i + T_j)/(R_i + R_j), roll = T_i −
+/// R_i·lever), and ∂f/∂δ of the normal element over the step (`fluid::lubrication`).
+#[derive(Clone, Copy, Default)]
+pub struct FilmResponseLanes {
+    pub normal: L3,
+    pub shear: L3,
+    pub torque_i: L3,
+    pub torque_j: L3,
+    pub lever: L3,
+    pub roll: L3,
+    pub k_step: L1,
+    pub n_y: L1,
+}
+
+/// The per-run constants of the batch law.
+struct FilmConstants {
+    /// (3/2) π η: ν_n = c_n a²/u.
+    c_n: f64,
+    /// Frankel–Acrivos and Jeffrey–Onishi prefactors (π η/2, π η), zero for the laws not
+    /// chosen: ν_t = c_fa [−2a + (2a + u) ln((2a + u)/u)] + c_jo a ln(a/u).
+    c_fa: f64,
+    c_jo: f64,
+    /// π η × (1 when the torque acts, else 0).
+    c_roll: f64,
+    c_twist: f64,
+    rolling_prefactor: f64,
+    roughness: f64,
+    stiffness: f64,
+}
+
+impl FilmConstants {
+    fn of(law: &LubricatedNormal) -> FilmConstants {
+        let lub = &law.lubrication;
+        let eta_pi = PI * lub.viscosity;
+        let on = |b: bool| if b { eta_pi } else { 0.0 };
+        FilmConstants {
+            c_n: 1.5 * eta_pi,
+            c_fa: if lub.tangential == TangentialLubrication::FrankelAcrivos {
+                0.5 * eta_pi
+            } else {
+                0.0
+            },
+            c_jo: on(lub.tangential == TangentialLubrication::JeffreyOnishi),
+            c_roll: on(lub.rolling),
+            c_twist: on(lub.twisting),
+            rolling_prefactor: lub.rolling_prefactor,
+            roughness: lub.roughness,
+            stiffness: law.maxwell.stiffness,
+        }
+    }
+}
+
+/// Run the law on every lane of `inp` at shear rate γ̇ over Δt (`MAXWELL`: the Maxwell
+/// element, else the explicit dashpot ν(h)·vn): lane k of `out` is what
+/// `LubricatedNormal::respond` (or `Lubrication::respond`) gives for input lane k.
+#[inline(always)]
+pub fn respond_film_lanes<const MAXWELL: bool>(
+    law: &LubricatedNormal,
+    inp: &FilmLanes,
+    shear_rate: f64,
+    dt: f64,
+    out: &mut FilmResponseLanes,
+) {
+    let c = FilmConstants::of(law);
+    let inv_k = 1.0 / c.stiffness;
+    let inv_dt = 1.0 / dt;
+    let k_dt = c.stiffness * dt;
+    for k in 0..LANES {
+        // Kinematics at the mid-gap point (sheet §1.6, `PairState::kinematics`).
+        let l = get3(&inp.l, k);
+        let (ri, rj) = (inp.ri[k], inp.rj[k]);
+        let d = inp.r2[k].sqrt();
+        let n = scale(l, 1.0 / d);
+        let h = d - ri - rj;
+        let a = 0.5 * (ri + rj);
+        let mut v = get3(&inp.dv, k);
+        v[0] += shear_rate * l[1];
+        let (wi, wj) = (get3(&inp.wi, k), get3(&inp.wj, k));
+        let spin = axpy(scale(wi, ri + 0.5 * h), rj + 0.5 * h, wj);
+        let v_rel = sub(v, cross(spin, n));
+        let w_rel = sub(wi, wj);
+        let vn = dot(v_rel, n);
+        // Normal element (seed 000 eq. 11 exact update, or the explicit dashpot).
+        let floor = c.roughness * a;
+        let (u, f, k_step) = if MAXWELL {
+            let f_prev = dot(get3(&inp.xi, k), n);
+            let u = (h + f_prev * inv_k).max(floor);
+            let nu = c.c_n * a * a / u;
+            let relaxed = -exp_m1_nonpositive(-k_dt / nu);
+            let f = f_prev + (-nu * vn - f_prev) * relaxed;
+            (u, f, nu * relaxed * inv_dt)
+        } else {
+            let u = h.max(floor);
+            let nu = c.c_n * a * a / u;
+            (u, -nu * vn, nu * inv_dt)
+        };
+        // Tangential force (seed 000 eq. 4) and the torques' resistances (eqs. 5–6), zero
+        // for u ≥ a (sheet §1.4–1.5).
+        let inv_u = 1.0 / u;
+        let ln_au = ln(a * inv_u);
+        let wide = 2.0 * a + u;
+        let nu_t = c.c_fa * (wide * ln(wide * inv_u) - 2.0 * a) + c.c_jo * a * ln_au;
+        let thin = u < a;
+        let c_r = if thin {
+            c.c_roll * a * a * a * ln_au * (c.rolling_prefactor + ROLLING_LINEAR_COEF * u / a)
+        } else {
+            0.0
+        };
+        let c_t = if thin {
+            c.c_twist * a * a * u * ln_au
+        } else {
+            0.0
+        };
+        let v_t = axpy(v_rel, -vn, n);
+        let shear = scale(v_t, -nu_t);
+        let n_x_f = cross(n, shear);
+        let half = 0.5 * h;
+        let w_n = dot(w_rel, n);
+        let w_roll = axpy(w_rel, -w_n, n);
+        let resist = axpy(scale(w_roll, c_r), c_t * w_n, n);
+        let torque_i = axpy(scale(n_x_f, -(ri + half)), -1.0, resist);
+        let torque_j = axpy(scale(n_x_f, -(rj + half)), 1.0, resist);
+        let lever = scale(add(torque_i, torque_j), 1.0 / (ri + rj));
+        set3(&mut out.normal, k, scale(n, f));
+        set3(&mut out.shear, k, shear);
+        set3(&mut out.torque_i, k, torque_i);
+        set3(&mut out.torque_j, k, torque_j);
+        set3(&mut out.lever, k, lever);
+        set3(&mut out.roll, k, axpy(torque_i, -ri, lever));
+        out.k_step[k] = k_step;
+        out.n_y[k] = n[1];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::lubricated_pair::PairState;
+    use super::super::lubrication::Lubrication;
+    use super::super::maxwell::MaxwellNormal;
+    use super::*;
+    use crate::sim::base::rng::Rng;
+
+    const R: f64 = 5e-4;
+
+    fn law(tangential: TangentialLubrication, rolling: bool, twisting: bool) -> LubricatedNormal {
+        LubricatedNormal {
+            lubrication: Lubrication::new(0.7, tangential, rolling, twisting, 0.01, 0.5).unwrap(),
+            maxwell: MaxwellNormal::new(150.0).unwrap(),
+        }
+    }
+
+    /// A pair at a random gap inside the cut-off (some overlapping, some below the roughness
+    /// floor, some beyond h = a where the torques switch off), with random motion and history.
+    fn random_film(rng: &mut Rng) -> FilmInput {
+        let mut u = |s: f64| s * (2.0 * rng.uniform() - 1.0);
+        let (ri, rj) = (R * (1.0 + 0.2 * u(1.0)), R * (1.0 + 0.2 * u(1.0)));
+        let dir = [u(1.0), u(1.0), u(1.0)];
+        let gap = 0.5 * (ri + rj) * (0.6 + u(0.62));
+        let l = scale(dir, (ri + rj + gap) / norm2(dir).sqrt());
+        let mut v = |s: f64| [u(s), u(s), u(s)];
+        FilmInput {
+            l,
+            r2: norm2(l),
+            ri,
+            rj,
+            dv: v(0.01),
+            wi: v(20.0),
+            wj: v(20.0),
+            xi: v(1e-4),
+        }
+    }
+
+    fn close(a: V3, b: V3, scale_of: f64) -> bool {
+        (0..3).all(|c| (a[c] - b[c]).abs() <= 1e-13 * scale_of)
+    }
+
+    /// Every lane of full and partial batches gives the pair-at-a-time law's force, torques,
+    /// stored Maxwell force and step stiffness, for each tangential law and torque switch and
+    /// both normal schemes, to 1e-13 of the pair's largest component.
+    #[test]
+    fn a_batch_gives_the_law_pair_by_pair_to_rounding() {
+        let (shear_rate, dt) = (10.0, 2e-5);
+        let mut rng = Rng::new(7);
+        for (tangential, rolling, twisting) in [
+            (TangentialLubrication::FrankelAcrivos, true, true),
+            (TangentialLubrication::JeffreyOnishi, true, false),
+            (TangentialLubrication::Off, false, true),
+        ] {
+            let m = law(tangential, rolling, twisting);
+            for filled in [LANES, 5, 1] {
+                let films: Vec<FilmInput> = (0..filled).map(|_| random_film(&mut rng)).collect();
+                let mut lanes = FilmLanes::default();
+                for (k, p) in films.iter().enumerate() {
+                    lanes.set(k, p);
+                }
+                lanes.pad(filled);
+                let (mut maxwell, mut explicit) =
+                    (FilmResponseLanes::default(), FilmResponseLanes::default());
+                respond_film_lanes::<true>(&m, &lanes, shear_rate, dt, &mut maxwell);
+                respond_film_lanes::<false>(&m, &lanes, shear_rate, dt, &mut explicit);
+                for (k, p) in films.iter().enumerate() {
+                    let pair = PairState {
+                        l: p.l,
+                        r_i: p.ri,
+                        r_j: p.rj,
+                        v_i: p.dv,
+                        v_j: [0.0; 3],
+                        w_i: p.wi,
+                        w_j: p.wj,
+                        shear_rate,
+                    }
+                    .kinematics();
+                    let (r, f) = m.respond(&pair, dot(p.xi, pair.n), dt);
+                    let e = m.lubrication.respond(&pair, None);
+                    for (out, r, f) in [(&maxwell, r, scale(pair.n, f)), (&explicit, e, e.normal)] {
+                        let force_scale = norm2(r.normal).sqrt() + norm2(r.shear).sqrt();
+                        let torque_scale =
+                            norm2(r.torque_i).sqrt() + norm2(r.torque_j).sqrt() + 1e-30;
+                        assert!(close(get3(&out.normal, k), f, force_scale), "lane {k}");
+                        assert!(close(get3(&out.shear, k), r.shear, force_scale));
+                        assert!(close(get3(&out.torque_i, k), r.torque_i, torque_scale));
+                        assert!(close(get3(&out.torque_j, k), r.torque_j, torque_scale));
+                        let lever = get3(&out.lever, k);
+                        // The slot's encoding: T_i = R_i·lever + roll, T_j = R_j·lever − roll.
+                        let roll = get3(&out.roll, k);
+                        let ti = axpy(roll, p.ri, lever);
+                        let tj = sub(scale(lever, p.rj), roll);
+                        assert!(close(ti, r.torque_i, torque_scale));
+                        assert!(close(tj, r.torque_j, torque_scale));
+                    }
+                    let a = 0.5 * (p.ri + p.rj);
+                    let u = m
+                        .lubrication
+                        .gap(m.maxwell.fluid_gap(pair.h, dot(p.xi, pair.n)), a);
+                    let nu = m.lubrication.normal_resistance(a, u);
+                    let k_step = -nu * (-m.maxwell.stiffness * dt / nu).exp_m1() / dt;
+                    assert!((maxwell.k_step[k] / k_step - 1.0).abs() < 1e-13);
+                    assert_eq!(maxwell.n_y[k], pair.n[1]);
+                }
+            }
+        }
+    }
+}
