@@ -45,7 +45,7 @@ wall_force = {WALL_FORCE:e}
 [run]
 strain = {strain}
 steady_strain = 0.0
-sample_strain = 4.0e-4
+sample_strain = 2.0e-4
 timestep_fraction = 0.1
 seed = 3
 threads = 1

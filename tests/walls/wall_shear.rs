@@ -247,8 +247,10 @@ fn gravity_loads_the_bed_hydrostatically_over_a_creeping_zone_that_kim_kamrin_re
         "{WALLS}gap = 12.0\n\n[control]\nwall_velocity = 0.1\npressure = {p}\n\n\
          [gravity]\nvector = [0.0, -{g}, 0.0]\n\n\
          [profiles]\nkernel = \"gaussian\"\nwidth = 1.0\n\n\
-         [run]\nstrain = 4.0\nsteady_strain = 1.5\nsample_strain = 0.04\nseed = 7\nthreads = 1\n"
+         [run]\nstrain = 4.0\nsteady_strain = 1.5\nsample_strain = 0.01\nseed = 7\nthreads = 1\n"
     );
+    // One profile snapshot per sample: the σyy balance below holds to a few per cent over
+    // the ~250 steady samples of a sample every 0.01 of strain.
     let (s, rows, out) = run("gravity", 600, &body);
     let area = num(&s, "wall_area");
     let weight = num(&s, "grain_mass") * g / area;
