@@ -49,6 +49,9 @@ pub struct SceneConfig {
     /// Optional: what the run writes besides its summary (particle snapshots).
     #[serde(default)]
     pub output: Option<OutputConfig>,
+    /// Optional: PFV pore-pressure coupling (`scene::pfv`; fixed packings only for now).
+    #[serde(default)]
+    pub pfv: Option<super::pfv::PfvConfig>,
 }
 
 /// `[output]`: files for a person to look at; none changes the physics or the scene hash.

@@ -14,6 +14,7 @@ pub mod error;
 pub mod hash;
 pub mod materials;
 pub mod packing;
+pub mod pfv;
 pub mod plan;
 pub mod plan_pairs;
 pub mod plan_timestep;
@@ -67,6 +68,9 @@ pub fn parse(text: &str, file: &str, base_dir: &Path) -> Result<Scene, SceneErro
             None,
             "the scene file is empty; it needs [particles], [contact], [control] and [run]",
         ));
+    }
+    if pfv::is_flow_scene(text) {
+        return Err(SceneError::new(file, None, pfv::FIXED_NOT_RUN));
     }
     let config: SceneConfig =
         toml::from_str(text).map_err(|e| diagnose::from_toml_error(&e, text, file))?;

@@ -414,6 +414,10 @@ fn snapshot_strain(cfg: &SceneConfig, run: &RunParams) -> Result<Option<f64>, St
 /// Validate a parsed scene; relative paths are taken from `base_dir` (the scene's folder).
 pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> {
     let mut warnings = Vec::new();
+    if let Some(p) = &cfg.pfv {
+        super::pfv::check_pfv(p)?;
+        return Err(super::pfv::MOVING_PFV.into());
+    }
     let mut particles = particles(cfg)?;
     let (species, cohesive_pairs) = super::species::resolve(
         cfg.species.as_deref(),

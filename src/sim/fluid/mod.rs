@@ -10,6 +10,7 @@
 //! `saved_pairs`); never the step's pipeline, the cell kinds or the run.
 
 pub mod lubrication;
+pub mod pfv;
 pub mod stokes_drag;
 
 use crate::sim::base::params::SimParams;

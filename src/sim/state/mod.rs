@@ -5,6 +5,7 @@
 //!
 //! May import: `base`.
 
+pub mod box_packing;
 pub mod cell;
 pub mod insert;
 pub mod packing;

@@ -1,0 +1,302 @@
+//! Flow through a fixed packing (`rheocal permeability`): the scene sections `[particles]
+//! from_file = "packing.csv"` with `fixed = true`, `[cell] kind = "box"` with `bounds`,
+//! `[fluid]` (the suspension scenes' section; only `viscosity` is used here) and `[pfv]`,
+//! unknown keys denied; and the packing file (CSV, header `x,y,z,r` in any order, SI units,
+//! one sphere a line). Every error names the file and the key or line.
+
+use super::config::FluidConfig;
+use super::error::SceneError;
+use crate::sim::fluid::pfv::domain::{Axis, BoxDomain};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// `[pfv]`: the pore-pressure coupling (Chareyre et al. 2012).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PfvConfig {
+    /// Δp between the two faces normal to the flow axis, Pa (inlet at the lower face).
+    pub pressure_drop: Option<f64>,
+    /// The flow axis, "x", "y" or "z" (`--axis` overrides it).
+    pub axis: Option<String>,
+    /// Remesh when the cumulative volumetric strain since the last mesh passes this.
+    pub remesh_volumetric_strain: Option<f64>,
+    /// Remesh when a grain has moved this many mean diameters since the last mesh.
+    pub remesh_displacement: Option<f64>,
+    /// K_f, Pa: a compressible fluid (storage V_f/K_f per pore); incompressible when absent.
+    pub fluid_bulk_modulus: Option<f64>,
+}
+
+/// `[particles]` of a flow scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FixedParticlesConfig {
+    /// CSV packing, relative to the scene file's folder.
+    pub from_file: String,
+    /// Must be true: the grains do not move.
+    pub fixed: bool,
+}
+
+/// `[cell]` of a flow scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxCellConfig {
+    /// Must be "box".
+    pub kind: String,
+    /// [[x0, y0, z0], [x1, y1, z1]], m.
+    pub bounds: [[f64; 3]; 2],
+}
+
+/// A flow scene as written.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlowSceneConfig {
+    pub particles: FixedParticlesConfig,
+    pub cell: BoxCellConfig,
+    pub fluid: FluidConfig,
+    pub pfv: PfvConfig,
+}
+
+/// A validated flow scene with its packing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlowScene {
+    pub file: String,
+    pub domain: BoxDomain,
+    pub viscosity: f64,
+    pub pressure_drop: Option<f64>,
+    pub axis: Option<Axis>,
+    pub x: Vec<[f64; 3]>,
+    pub r: Vec<f64>,
+}
+
+/// Smallest thickness of the centres' cloud, as a fraction of its largest extent, below which
+/// the packing is flat (all centres on one plane: no tetrahedron). Dimensionless.
+pub const FLAT_PACKING_TOLERANCE: f64 = 1.0e-9;
+
+/// `rheocal run` on a flow scene.
+pub const FIXED_NOT_RUN: &str =
+    "a fixed packing (particles.from_file) has no run; use `rheocal permeability SCENE --axis x|y|z`";
+
+/// `[pfv]` in a scene of moving grains.
+pub const MOVING_PFV: &str = "pfv: the coupling runs on fixed packings only for now (particles.from_file with fixed = true, through `rheocal permeability`)";
+
+/// Whether `text` (a TOML document) is a flow scene: `[particles]` has `from_file`.
+pub fn is_flow_scene(text: &str) -> bool {
+    text.parse::<toml::Table>().ok().is_some_and(|t| {
+        t.get("particles")
+            .and_then(|p| p.as_table())
+            .is_some_and(|p| p.contains_key("from_file"))
+    })
+}
+
+fn positive(v: f64, key: &str) -> Result<(), String> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{key} must be > 0, got {v}"))
+    }
+}
+
+/// Validate `[pfv]` (shared with moving scenes).
+pub fn check_pfv(p: &PfvConfig) -> Result<Option<Axis>, String> {
+    if let Some(v) = p.pressure_drop {
+        positive(v, "pfv.pressure_drop")?;
+    }
+    if let Some(v) = p.remesh_volumetric_strain {
+        positive(v, "pfv.remesh_volumetric_strain")?;
+    }
+    if let Some(v) = p.remesh_displacement {
+        positive(v, "pfv.remesh_displacement")?;
+    }
+    if let Some(v) = p.fluid_bulk_modulus {
+        positive(v, "pfv.fluid_bulk_modulus")?;
+    }
+    let axis = match &p.axis {
+        None => None,
+        Some(s) => Some(
+            Axis::parse(s)
+                .ok_or_else(|| format!("pfv.axis must be \"x\", \"y\" or \"z\", got {s:?}"))?,
+        ),
+    };
+    if axis.is_some() && p.pressure_drop.is_none() {
+        return Err(
+            "pfv.axis is set but pfv.pressure_drop is missing: the flow needs a pressure drop (Pa)"
+                .into(),
+        );
+    }
+    Ok(axis)
+}
+
+/// Load the flow scene at `path` and its packing.
+pub fn load(path: &Path) -> Result<FlowScene, SceneError> {
+    let file = path.display().to_string();
+    let text = super::read_text(path)?;
+    let cfg: FlowSceneConfig =
+        toml::from_str(&text).map_err(|e| super::diagnose::from_toml_error(&e, &text, &file))?;
+    let err = |m: String| SceneError::new(&file, None, m);
+    if !cfg.particles.fixed {
+        return Err(err(
+            "particles.fixed must be true: a packing read from a file does not move (yet)".into(),
+        ));
+    }
+    if cfg.cell.kind != "box" {
+        return Err(err(format!(
+            "cell.kind must be \"box\" with particles.from_file, got {:?}",
+            cfg.cell.kind
+        )));
+    }
+    let [lo, hi] = cfg.cell.bounds;
+    for a in 0..3 {
+        if !(lo[a].is_finite() && hi[a].is_finite() && hi[a] > lo[a]) {
+            return Err(err(format!(
+                "cell.bounds: the upper corner must exceed the lower one along {}, got {} and {}",
+                ["x", "y", "z"][a],
+                lo[a],
+                hi[a]
+            )));
+        }
+    }
+    positive(cfg.fluid.viscosity, "fluid.viscosity").map_err(err)?;
+    let axis = check_pfv(&cfg.pfv).map_err(err)?;
+    let domain = BoxDomain { lo, hi };
+    let base = path.parent().unwrap_or_else(|| Path::new("."));
+    let csv_path = base.join(&cfg.particles.from_file);
+    let (x, r) =
+        read_packing(&csv_path, &domain).map_err(|m| err(format!("particles.from_file: {m}")))?;
+    Ok(FlowScene {
+        file,
+        domain,
+        viscosity: cfg.fluid.viscosity,
+        pressure_drop: cfg.pfv.pressure_drop,
+        axis,
+        x,
+        r,
+    })
+}
+
+/// Read a packing CSV (header with x, y, z, r), each sphere wholly inside `domain`.
+pub fn read_packing(path: &Path, domain: &BoxDomain) -> Result<(Vec<[f64; 3]>, Vec<f64>), String> {
+    let name = path.display().to_string();
+    let mut rd = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .from_path(path)
+        .map_err(|e| format!("cannot read {name}: {e}"))?;
+    let header = rd.headers().map_err(|e| format!("{name}:1: {e}"))?.clone();
+    let col = |c: &str| -> Result<usize, String> {
+        header.iter().position(|h| h == c).ok_or_else(|| {
+            format!(
+                "{name}:1: missing column {c} (the header must name x, y, z, r; got {:?})",
+                header.iter().collect::<Vec<_>>().join(",")
+            )
+        })
+    };
+    let cols = [col("x")?, col("y")?, col("z")?, col("r")?];
+    let (mut x, mut r) = (Vec::new(), Vec::new());
+    for rec in rd.records() {
+        let rec = rec.map_err(|e| format!("{name}: {e}"))?;
+        let line = rec.position().map(|p| p.line()).unwrap_or(0);
+        let mut v = [0.0; 4];
+        for (k, c) in cols.iter().enumerate() {
+            let s = rec.get(*c).unwrap_or("");
+            v[k] = s
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    format!(
+                        "{name}:{line}: {} must be a finite number, got {s:?}",
+                        ["x", "y", "z", "r"][k]
+                    )
+                })?;
+        }
+        if v[3] <= 0.0 {
+            return Err(format!(
+                "{name}:{line}: the radius must be > 0, got {}",
+                v[3]
+            ));
+        }
+        for a in 0..3 {
+            if v[a] - v[3] < domain.lo[a] || v[a] + v[3] > domain.hi[a] {
+                return Err(format!(
+                    "{name}:{line}: the sphere at ({}, {}, {}) of radius {} is outside cell.bounds along {}",
+                    v[0], v[1], v[2], v[3], ["x", "y", "z"][a]
+                ));
+            }
+        }
+        x.push([v[0], v[1], v[2]]);
+        r.push(v[3]);
+    }
+    if x.len() < 4 {
+        return Err(format!(
+            "{name}: {} spheres; a pore network needs at least 4",
+            x.len()
+        ));
+    }
+    if let Some(t) = flatness(&x) {
+        return Err(format!(
+            "{name}: the packing is flat (its centres lie on one plane to {t:.1e} of its size); a pore network needs a 3-D packing"
+        ));
+    }
+    Ok((x, r))
+}
+
+/// The thickness of the centres' cloud relative to its size, when below
+/// `FLAT_PACKING_TOLERANCE`: the farthest point from the plane through three far-apart points.
+fn flatness(x: &[[f64; 3]]) -> Option<f64> {
+    use crate::sim::base::vec3::{cross, dot, norm2, sub};
+    let far = |from: &dyn Fn(&[f64; 3]) -> f64| -> usize {
+        (0..x.len())
+            .max_by(|&i, &j| from(&x[i]).total_cmp(&from(&x[j])))
+            .unwrap_or(0)
+    };
+    let a = x[0];
+    let b = x[far(&|p| norm2(sub(*p, a)))];
+    let size = norm2(sub(b, a)).sqrt();
+    let ab = sub(b, a);
+    let c = x[far(&|p| norm2(cross(ab, sub(*p, a))))];
+    let n = cross(ab, sub(c, a));
+    let nn = norm2(n).sqrt();
+    let thick = if nn > 0.0 {
+        x.iter()
+            .map(|p| (dot(n, sub(*p, a)) / nn).abs())
+            .fold(0.0, f64::max)
+    } else {
+        0.0
+    };
+    (thick <= FLAT_PACKING_TOLERANCE * size).then_some(thick / size.max(f64::MIN_POSITIVE))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flat_packings_are_found_whatever_the_unit() {
+        let flat: Vec<[f64; 3]> = (0..20)
+            .map(|i| [i as f64 * 0.37 % 1.0, (i * i) as f64 % 3.0, 2.0])
+            .collect();
+        assert!(flatness(&flat).is_some());
+        let flat_mm: Vec<[f64; 3]> = flat.iter().map(|p| p.map(|v| v * 1e-3)).collect();
+        assert!(flatness(&flat_mm).is_some());
+        let mut solid = flat.clone();
+        solid[7][2] = 2.0 + 1e-6; // 1e-6 of a size ~3: above the tolerance
+        assert!(flatness(&solid).is_none());
+    }
+
+    #[test]
+    fn axis_without_a_pressure_drop_is_refused() {
+        let p = PfvConfig {
+            axis: Some("y".into()),
+            ..PfvConfig::default()
+        };
+        assert!(check_pfv(&p)
+            .unwrap_err()
+            .contains("pfv.pressure_drop is missing"));
+        let p = PfvConfig {
+            axis: Some("q".into()),
+            pressure_drop: Some(1.0),
+            ..PfvConfig::default()
+        };
+        assert!(check_pfv(&p).unwrap_err().contains("pfv.axis"));
+    }
+}

@@ -1,0 +1,272 @@
+//! The pore-scale geometry of one throat (Chareyre et al. 2012, §2.3): the facet triangle of
+//! three sphere centres between two pores with power centres P_i, P_j. Fluid area A_f =
+//! triangle (clipped to the box) − Σ_k ½ r_k² θ_k + the lens double-counted where two spheres
+//! overlap; hydraulic radius R_h = V_p/S_s of the region between P_i, P_j and the triangle;
+//! conductance K = A_f R_h²/(2 η L), L = |P_i − P_j|. Boundary vertices are walls: their
+//! solid part is the region beyond the wall plane (`clip`), their solid surface the wall's
+//! wetted area. Meshing time only.
+
+use super::clip::{clip_polygon, polygon_area, Polyhedron};
+use crate::sim::base::vec3::{cross, dot, norm2, scale, sub, V3};
+
+/// Floor on the throat length L as a fraction of the throat's hydraulic diameter 2R_h: two
+/// pores of one cospherical group share a power centre (L = 0, K = ∞). The floor is Yade's
+/// `minPermLength` (1e-6), dimensionless, so it never depends on the unit of length; it acts
+/// only on such degenerate throats (a real throat has L ≳ R_h).
+pub const THROAT_LENGTH_FLOOR: f64 = 1.0e-6;
+
+/// One vertex of a facet or tetrahedron: a grain (centre, radius) or wall `w` (a half-space).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Corner {
+    Grain { x: V3, r: f64 },
+    Wall { x: V3, w: usize },
+}
+
+impl Corner {
+    pub fn x(&self) -> V3 {
+        match *self {
+            Corner::Grain { x, .. } | Corner::Wall { x, .. } => x,
+        }
+    }
+}
+
+/// The angle at `a` of triangle a, b, c.
+pub fn angle_at(a: V3, b: V3, c: V3) -> f64 {
+    let (u, v) = (sub(b, a), sub(c, a));
+    norm2(cross(u, v)).sqrt().atan2(dot(u, v))
+}
+
+/// Area of the lens where two discs of radii r1, r2 at centre distance d overlap (0 when apart,
+/// the smaller disc when one holds the other).
+pub fn lens_area(r1: f64, r2: f64, d: f64) -> f64 {
+    if d >= r1 + r2 {
+        return 0.0;
+    }
+    let rmin = r1.min(r2);
+    if d <= (r1 - r2).abs() {
+        return std::f64::consts::PI * rmin * rmin;
+    }
+    // Sum of the two circular segments cut by the radical line.
+    let seg = |r: f64, a: f64| {
+        r * r * (a / r).clamp(-1.0, 1.0).acos() - a * (r * r - a * a).max(0.0).sqrt()
+    };
+    let a1 = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
+    seg(r1, a1) + seg(r2, d - a1)
+}
+
+/// |Van Oosterom–Strackee solid angle| at `apex` of the triangle a, b, c: tan(Ω/2) =
+/// |a·(b×c)| / (|a||b||c| + (a·b)|c| + (a·c)|b| + (b·c)|a|), vectors from the apex.
+pub fn solid_angle(apex: V3, a: V3, b: V3, c: V3) -> f64 {
+    let (a, b, c) = (sub(a, apex), sub(b, apex), sub(c, apex));
+    let (la, lb, lc) = (norm2(a).sqrt(), norm2(b).sqrt(), norm2(c).sqrt());
+    let num = dot(a, cross(b, c)).abs();
+    let den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+    2.0 * num.atan2(den)
+}
+
+fn inside_box(p: V3, planes: &[(V3, f64); 6]) -> bool {
+    planes.iter().all(|(n, d)| dot(*n, p) <= *d)
+}
+
+/// What one facet contributes: fluid area, conductance, and each vertex's share of the facet's
+/// area for the force split (§3.5 of the research notes): grain k gets A_f S_k/ΣS + A_k (its
+/// cross-section), wall w gets A_f S_w/ΣS + the triangle's part beyond w. The shares add up to
+/// the whole triangle's area, so Σ forces = Σ (p_i − p_j) A m exactly.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FacetGeometry {
+    pub fluid_area: f64,
+    pub hydraulic_radius: f64,
+    pub length: f64,
+    /// Unit normal of the triangle (orientation: (x1−x0)×(x2−x0)).
+    pub normal: V3,
+    /// Full triangle area.
+    pub area: f64,
+    /// Shares of the three vertices (grains or the wall they stand for), m².
+    pub vertex_share: [f64; 3],
+    /// Shares of walls that cut the facet without being one of its vertices, m².
+    pub wall_share: [f64; 6],
+}
+
+impl FacetGeometry {
+    /// K = A_f R_h² / (2 η L) (Chareyre et al. 2012, eq. 12), m³/(Pa·s).
+    pub fn conductance(&self, viscosity: f64) -> f64 {
+        if self.fluid_area <= 0.0 || self.hydraulic_radius <= 0.0 {
+            return 0.0;
+        }
+        let l = self
+            .length
+            .max(THROAT_LENGTH_FLOOR * 2.0 * self.hydraulic_radius);
+        self.fluid_area * self.hydraulic_radius * self.hydraulic_radius / (2.0 * viscosity * l)
+    }
+}
+
+/// The geometry of the facet `v` between pores with power centres `pi`, `pj` (`pj` None on the
+/// hull of the mesh: the region is the one pyramid on `pi`), in the box `planes`.
+pub fn facet_geometry(
+    v: [Corner; 3],
+    pi: V3,
+    pj: Option<V3>,
+    planes: &[(V3, f64); 6],
+) -> FacetGeometry {
+    let x = v.map(|c| c.x());
+    let n = cross(sub(x[1], x[0]), sub(x[2], x[0]));
+    let area = 0.5 * norm2(n).sqrt();
+    let normal = if area > 0.0 {
+        scale(n, 0.5 / area)
+    } else {
+        [0.0; 3]
+    };
+    let mut g = FacetGeometry {
+        normal,
+        area,
+        ..FacetGeometry::default()
+    };
+    // The triangle inside the box; each wall takes the part it cuts away.
+    let mut tri = x.to_vec();
+    let mut box_area = area;
+    let all_in = x.iter().all(|p| inside_box(*p, planes));
+    if !all_in {
+        for (w, (nw, dw)) in planes.iter().enumerate() {
+            let mut cut = Vec::new();
+            tri = clip_polygon(&tri, *nw, *dw, &mut cut);
+            let a = polygon_area(&tri);
+            g.wall_share[w] += box_area - a;
+            box_area = a;
+        }
+    }
+    // Grain cross-sections ½ r² θ, minus half of each pairwise lens (which lies on the
+    // triangle's side of the edge and was counted by both sectors).
+    let mut cross_sec = [0.0; 3];
+    for k in 0..3 {
+        if let Corner::Grain { r, .. } = v[k] {
+            cross_sec[k] = 0.5 * r * r * angle_at(x[k], x[(k + 1) % 3], x[(k + 2) % 3]);
+        }
+    }
+    for k in 0..3 {
+        let l = (k + 1) % 3;
+        if let (Corner::Grain { r: rk, .. }, Corner::Grain { r: rl, .. }) = (v[k], v[l]) {
+            let lens = lens_area(rk, rl, norm2(sub(x[k], x[l])).sqrt());
+            cross_sec[k] -= 0.25 * lens;
+            cross_sec[l] -= 0.25 * lens;
+        }
+    }
+    g.fluid_area = (box_area - cross_sec.iter().sum::<f64>()).max(0.0);
+    // The throat region: the pyramids on pi and pj, each clipped to the box.
+    let mut volume = 0.0;
+    let mut surf = [0.0; 3];
+    let mut wall_surf = [0.0; 6];
+    let apexes = [Some(pi), pj];
+    for p in apexes.iter().flatten() {
+        let mut poly = Polyhedron::tet(*p, x[0], x[1], x[2]);
+        if !(all_in && inside_box(*p, planes)) {
+            poly.clip_all(planes);
+            for (w, s) in wall_surf.iter_mut().enumerate() {
+                *s += poly.wall_area(w);
+            }
+        }
+        volume += poly.volume();
+        for k in 0..3 {
+            if let Corner::Grain { r, .. } = v[k] {
+                let om = solid_angle(x[k], x[(k + 1) % 3], x[(k + 2) % 3], *p);
+                volume -= om * r * r * r / 3.0;
+                surf[k] += om * r * r;
+            }
+        }
+    }
+    let s_total = surf.iter().sum::<f64>() + wall_surf.iter().sum::<f64>();
+    g.hydraulic_radius = if s_total > 0.0 {
+        (volume / s_total).max(0.0)
+    } else {
+        0.0
+    };
+    g.length = pj.map(|pj| norm2(sub(pi, pj)).sqrt()).unwrap_or(0.0);
+    // Shares: the viscous part A_f S/ΣS plus the cross-sections.
+    let visc = if s_total > 0.0 {
+        g.fluid_area / s_total
+    } else {
+        0.0
+    };
+    for k in 0..3 {
+        g.vertex_share[k] = visc * surf[k] + cross_sec[k];
+    }
+    for w in 0..6 {
+        g.wall_share[w] += visc * wall_surf[w];
+    }
+    // A facet with no grain and no wetted wall (wholly outside): its area goes to the walls
+    // that cut it, already in wall_share; a fluid area with no solid to act on cannot occur
+    // (s_total = 0 ⇒ the region is outside the box ⇒ box_area = 0).
+    g
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn big_box() -> [(V3, f64); 6] {
+        crate::sim::fluid::pfv::domain::BoxDomain {
+            lo: [-100.0; 3],
+            hi: [100.0; 3],
+        }
+        .planes()
+    }
+
+    #[test]
+    fn lens_area_limits() {
+        assert_eq!(lens_area(1.0, 1.0, 2.5), 0.0);
+        assert!((lens_area(1.0, 0.5, 0.2) - PI * 0.25).abs() < 1e-15);
+        // Two unit discs at distance 1: 2π/3 − √3/2.
+        let exact = 2.0 * PI / 3.0 - 3f64.sqrt() / 2.0;
+        assert!((lens_area(1.0, 1.0, 1.0) - exact).abs() < 1e-14);
+    }
+
+    #[test]
+    fn solid_angle_of_an_octant_is_half_pi() {
+        let o = solid_angle([0.0; 3], [1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]);
+        assert!((o - PI / 2.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn equilateral_facet_area_and_shares_add_up() {
+        // Equilateral triangle of edge 2 with three touching unit spheres: the cross-sections
+        // are three 60° sectors, A_f = √3 − π/2, and the shares add up to the whole area √3.
+        let s3 = 3f64.sqrt();
+        let x = [[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [1.0, s3, 0.0]];
+        let v = x.map(|x| Corner::Grain { x, r: 1.0 });
+        let c = [1.0, s3 / 3.0, 0.0];
+        let g = facet_geometry(v, [c[0], c[1], 1.5], Some([c[0], c[1], -1.5]), &big_box());
+        assert!((g.area - s3).abs() < 1e-14);
+        assert!((g.fluid_area - (s3 - PI / 2.0)).abs() < 1e-14);
+        let total: f64 = g.vertex_share.iter().sum::<f64>() + g.wall_share.iter().sum::<f64>();
+        assert!((total - s3).abs() < 1e-13, "{total}");
+        assert!((g.length - 3.0).abs() < 1e-14);
+        assert!(g.hydraulic_radius > 0.0);
+        // Scaling every length by 1e-3 scales K by 1e-9 (A R²/L ~ length³) exactly.
+        let v2 = x.map(|x| Corner::Grain {
+            x: scale(x, 1e-3),
+            r: 1e-3,
+        });
+        let g2 = facet_geometry(
+            v2,
+            scale([c[0], c[1], 1.5], 1e-3),
+            Some(scale([c[0], c[1], -1.5], 1e-3)),
+            &big_box(),
+        );
+        let ratio = g2.conductance(1e-3) / g.conductance(1e-3);
+        assert!((ratio / 1e-9 - 1.0).abs() < 1e-12, "{ratio}");
+    }
+
+    #[test]
+    fn the_throat_length_floor_acts_only_on_coincident_power_centres() {
+        let g = FacetGeometry {
+            fluid_area: 2.0,
+            hydraulic_radius: 0.5,
+            length: 0.0,
+            ..FacetGeometry::default()
+        };
+        // L floored at 1e-6 · 2R_h = 1e-6: K = 2 · 0.25 / (2 · 1 · 1e-6).
+        assert!((g.conductance(1.0) - 2.5e5).abs() < 1e-6);
+        let g = FacetGeometry { length: 0.3, ..g };
+        assert!((g.conductance(1.0) - 0.5 / 0.6).abs() < 1e-15);
+    }
+}

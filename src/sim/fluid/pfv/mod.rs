@@ -1,0 +1,18 @@
+//! PFV: the pore-scale finite-volume coupling of Chareyre et al. (2012) — pores are the
+//! tetrahedra of the regular (weighted Delaunay, weights r²) triangulation of the grains
+//! (`rheocal-mesh`), throats their facets with conductance K = A_f R_h²/(2 η L), a sparse SPD
+//! pressure solve, and the fluid force on each grain from the pore pressures.
+//!
+//! Files: `domain` (the box, its walls and the six boundary spheres), `clip` (polyhedra cut by
+//! the walls), `geometry` (one throat: fluid area, hydraulic radius, length, force shares),
+//! `network` (pores, throats, imposed-pressure pores, cached force vectors), `solve` (faer
+//! sparse Cholesky; fluxes), `permeability` (a fixed packing's steady Darcy flow, timed).
+//! Unlike Yade, no conductance is clamped against a dimensional estimate: every guard is
+//! dimensionless, so the same packing in mm or m gives the same permeability.
+//! May import: `base::vec3`, `rheocal_mesh`, `faer`.
+
+pub mod clip;
+pub mod domain;
+pub mod geometry;
+pub mod network;
+pub mod solve;

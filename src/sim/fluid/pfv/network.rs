@@ -1,0 +1,224 @@
+//! The pore network of a regular triangulation of the grains and the six boundary spheres:
+//! pores = tetrahedra with at least one grain, throats = their shared facets with a conductance
+//! (`geometry`), the imposed-pressure pores (those touching the inlet or outlet wall's
+//! boundary sphere; Chareyre et al. 2012), the fluid volume of each pore (tetrahedron ∩ box
+//! − Σ_k Ω_k r_k³/3), and the cached force vectors: pore i pushes vertex k with
+//! p_i · Σ_{facets f of i at k} share_k(f) m_f (m_f the unit normal out of i).
+//! Built once per mesh; the step then reads only these arrays.
+
+use super::clip::Polyhedron;
+use super::domain::{Axis, BoxDomain};
+use super::geometry::{facet_geometry, solid_angle, Corner};
+use crate::sim::base::vec3::{dot, scale, sub, V3};
+
+/// No pore / no neighbour.
+pub const NO_PORE: u32 = u32::MAX;
+
+/// The mesh a network is built from (vertex ids: grains 0..n, then the six walls).
+pub struct MeshView<'a> {
+    pub tets: &'a [[u32; 4]],
+    pub neighbours: &'a [[u32; 4]],
+    /// Power centre of each tetrahedron.
+    pub centres: &'a [V3],
+}
+
+/// Which pressure a pore has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PoreKind {
+    Free,
+    Inlet,
+    Outlet,
+}
+
+/// A throat between pores `a` < `b` with conductance `k`, m³/(Pa·s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Throat {
+    pub a: u32,
+    pub b: u32,
+    pub k: f64,
+}
+
+/// The pore network of one mesh.
+#[derive(Clone, Debug, Default)]
+pub struct Network {
+    pub n_grains: usize,
+    pub kind: Vec<PoreKind>,
+    /// Fluid volume of each pore, m³.
+    pub fluid_volume: Vec<f64>,
+    pub throats: Vec<Throat>,
+    /// Force cache in CSR form: pore i's entries are `share_start[i]..share_start[i+1]`, each
+    /// a vertex (grain id, or n_grains + wall) and the vector that, times p_i, is its force.
+    pub share_start: Vec<u32>,
+    pub share_vertex: Vec<u32>,
+    pub share_vec: Vec<V3>,
+    /// Facets processed (throats, closed throats and hull facets).
+    pub facets: usize,
+}
+
+/// Why a network cannot be built.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NetworkError {
+    /// A pore touches both the inlet and the outlet wall.
+    TooThin,
+}
+
+/// Build the network of `mesh` over grains `x`, `r` in `domain` with flow along `axis`.
+pub fn build(
+    mesh: &MeshView,
+    x: &[V3],
+    r: &[f64],
+    domain: &BoxDomain,
+    axis: Axis,
+    viscosity: f64,
+) -> Result<Network, NetworkError> {
+    let n = x.len();
+    let planes = domain.planes();
+    let walls = domain.boundary_spheres();
+    let corner = |v: u32| -> Corner {
+        let v = v as usize;
+        if v < n {
+            Corner::Grain { x: x[v], r: r[v] }
+        } else {
+            Corner::Wall {
+                x: walls[v - n].0,
+                w: v - n,
+            }
+        }
+    };
+    let inlet = (n + BoxDomain::wall_of(axis, 0)) as u32;
+    let outlet = (n + BoxDomain::wall_of(axis, 1)) as u32;
+    // Pores: tetrahedra with a grain.
+    let mut pore_of = vec![NO_PORE; mesh.tets.len()];
+    let mut net = Network {
+        n_grains: n,
+        ..Network::default()
+    };
+    for (t, tet) in mesh.tets.iter().enumerate() {
+        if tet.iter().all(|&v| v as usize >= n) {
+            continue;
+        }
+        pore_of[t] = net.kind.len() as u32;
+        let (i, o) = (tet.contains(&inlet), tet.contains(&outlet));
+        net.kind.push(match (i, o) {
+            (true, true) => return Err(NetworkError::TooThin),
+            (true, false) => PoreKind::Inlet,
+            (false, true) => PoreKind::Outlet,
+            _ => PoreKind::Free,
+        });
+        net.fluid_volume
+            .push(fluid_volume(tet.map(corner), &planes));
+    }
+    // Facets: each once, from its pore side (the lower pore when both are pores).
+    let np = net.kind.len();
+    let mut shares: Vec<Vec<(u32, V3)>> = vec![Vec::new(); np];
+    for (t, tet) in mesh.tets.iter().enumerate() {
+        let pi = pore_of[t];
+        if pi == NO_PORE {
+            continue;
+        }
+        for f in 0..4 {
+            let u = mesh.neighbours[t][f];
+            let pj = if u == NO_PORE {
+                NO_PORE
+            } else {
+                pore_of[u as usize]
+            };
+            if pj != NO_PORE && pj < pi {
+                continue; // done from the other side
+            }
+            let fv = [tet[(f + 1) % 4], tet[(f + 2) % 4], tet[(f + 3) % 4]];
+            let centre_j = (u != NO_PORE).then(|| mesh.centres[u as usize]);
+            let g = facet_geometry(fv.map(corner), mesh.centres[t], centre_j, &planes);
+            net.facets += 1;
+            // m: out of t, i.e. away from t's vertex opposite the facet.
+            let away = sub(corner(tet[f]).x(), corner(fv[0]).x());
+            let m = if dot(g.normal, away) > 0.0 {
+                scale(g.normal, -1.0)
+            } else {
+                g.normal
+            };
+            let mut push = |pore: u32, sign: f64| {
+                let list = &mut shares[pore as usize];
+                for k in 0..3 {
+                    list.push((fv[k], scale(m, sign * g.vertex_share[k])));
+                }
+                for (w, s) in g.wall_share.iter().enumerate() {
+                    if *s != 0.0 {
+                        list.push(((n + w) as u32, scale(m, sign * s)));
+                    }
+                }
+            };
+            push(pi, 1.0);
+            if pj != NO_PORE {
+                push(pj, -1.0);
+                let k = g.conductance(viscosity);
+                if k > 0.0 {
+                    net.throats.push(Throat { a: pi, b: pj, k });
+                }
+            }
+        }
+    }
+    // Fold each pore's shares per vertex (a grain sits on three facets of a pore).
+    net.share_start.push(0);
+    for list in shares.iter_mut() {
+        list.sort_by_key(|e| e.0);
+        let mut last = NO_PORE;
+        for (v, s) in list.iter() {
+            if *v == last {
+                let e = net.share_vec.last_mut().expect("a previous entry");
+                *e = [e[0] + s[0], e[1] + s[1], e[2] + s[2]];
+            } else {
+                net.share_vertex.push(*v);
+                net.share_vec.push(*s);
+                last = *v;
+            }
+        }
+        net.share_start.push(net.share_vertex.len() as u32);
+    }
+    Ok(net)
+}
+
+/// Fluid volume of a tetrahedron: its part inside the box minus the grain sectors Ω_k r_k³/3.
+fn fluid_volume(c: [Corner; 4], planes: &[(V3, f64); 6]) -> f64 {
+    let x = c.map(|c| c.x());
+    let mut poly = Polyhedron::tet(x[0], x[1], x[2], x[3]);
+    if c.iter().any(|c| matches!(c, Corner::Wall { .. })) {
+        poly.clip_all(planes);
+    }
+    let mut v = poly.volume();
+    for k in 0..4 {
+        if let Corner::Grain { r, .. } = c[k] {
+            let om = solid_angle(x[k], x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]);
+            v -= om * r * r * r / 3.0;
+        }
+    }
+    v
+}
+
+impl Network {
+    pub fn pores(&self) -> usize {
+        self.kind.len()
+    }
+    /// Forces on the vertices from the pore pressures `p`: grains into `grain` (N, length
+    /// n_grains, overwritten), walls into `wall` (N, six).
+    pub fn forces(&self, p: &[f64], grain: &mut [V3], wall: &mut [V3; 6]) {
+        grain.iter_mut().for_each(|f| *f = [0.0; 3]);
+        *wall = [[0.0; 3]; 6];
+        for (i, pi) in p.iter().enumerate() {
+            let (s, e) = (
+                self.share_start[i] as usize,
+                self.share_start[i + 1] as usize,
+            );
+            for j in s..e {
+                let v = self.share_vertex[j] as usize;
+                let f = if v < self.n_grains {
+                    &mut grain[v]
+                } else {
+                    &mut wall[v - self.n_grains]
+                };
+                let sv = self.share_vec[j];
+                *f = [f[0] + pi * sv[0], f[1] + pi * sv[1], f[2] + pi * sv[2]];
+            }
+        }
+    }
+}
