@@ -32,6 +32,8 @@ enum Command {
     Plan(cli::plan::Args),
     /// Join the rheology.csv of sweep shards run into separate folders.
     Merge(cli::merge::Args),
+    /// Permeability of a fixed packing by the PFV pore network.
+    Permeability(cli::permeability::Args),
 }
 
 /// The start of the message `print!`/`println!` panic with when stdout is gone (std's
@@ -73,6 +75,7 @@ fn main() {
         Some(Command::Sweep(a)) => cli::sweep::main(a),
         Some(Command::Plan(a)) => cli::plan::main(a),
         Some(Command::Merge(a)) => cli::merge::main(a),
+        Some(Command::Permeability(a)) => cli::permeability::main(a),
     });
     match result {
         Ok(Ok(())) => {}

@@ -41,6 +41,9 @@ fn is_sweep(path: &Path) -> bool {
 }
 
 pub fn main(args: &Args) -> Result<(), CliError> {
+    if super::plan_flow::is_flow(&args.scene) {
+        return super::plan_flow::main(&args.scene, args.json);
+    }
     if is_sweep(&args.scene) {
         let sweep = load_sweep(&args.scene).map_err(|e| CliError::bad(e.to_string()))?;
         return sweep_plan(&sweep, args.json);

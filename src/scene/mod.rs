@@ -15,6 +15,7 @@ pub mod hash;
 pub mod materials;
 pub mod packing;
 pub mod pfv;
+pub mod pfv_plan;
 pub mod plan;
 pub mod plan_pairs;
 pub mod plan_timestep;

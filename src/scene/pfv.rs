@@ -62,6 +62,10 @@ pub struct FlowScene {
     pub file: String,
     pub domain: BoxDomain,
     pub viscosity: f64,
+    /// ρ_f, kg/m³.
+    pub fluid_density: f64,
+    /// K_f, Pa (None: incompressible).
+    pub fluid_bulk_modulus: Option<f64>,
     pub pressure_drop: Option<f64>,
     pub axis: Option<Axis>,
     pub x: Vec<[f64; 3]>,
@@ -156,6 +160,7 @@ pub fn load(path: &Path) -> Result<FlowScene, SceneError> {
         }
     }
     positive(cfg.fluid.viscosity, "fluid.viscosity").map_err(err)?;
+    positive(cfg.fluid.density, "fluid.density").map_err(err)?;
     let axis = check_pfv(&cfg.pfv).map_err(err)?;
     let domain = BoxDomain { lo, hi };
     let base = path.parent().unwrap_or_else(|| Path::new("."));
@@ -166,6 +171,8 @@ pub fn load(path: &Path) -> Result<FlowScene, SceneError> {
         file,
         domain,
         viscosity: cfg.fluid.viscosity,
+        fluid_density: cfg.fluid.density,
+        fluid_bulk_modulus: cfg.pfv.fluid_bulk_modulus,
         pressure_drop: cfg.pfv.pressure_drop,
         axis,
         x,

@@ -1,10 +1,11 @@
 //! Integration tests of the interstitial fluid: lubrication between two spheres, Stokes drag,
-//! and the suspension rheology (η_s(φ), Φ(Iv), μ(Iv) fits). One module per former test file.
+//! the PFV pore network of a fixed packing, and the suspension rheology (η_s(φ), Φ(Iv), μ(Iv) fits). One module per former test file.
 
 #[path = "../support/common.rs"]
 mod common;
 
 mod lubrication_squeeze;
+mod pfv;
 mod stokes_drag;
 mod suspension_boyer_fit;
 mod suspension_dilatancy;

@@ -1,7 +1,7 @@
 //! The corpus of bad inputs: every `tests/bad_inputs/*.toml` carries on its first line
-//! `# expect: <message>`; `rheocal run` on it (`rheocal sweep` for the `sweep_*` files)
-//! must exit with code 2 and print one error line that names the file and contains the
-//! message, and never a panic.
+//! `# expect: <message>`; `rheocal run` on it (`rheocal sweep` for the `sweep_*` files,
+//! `rheocal permeability` for the `pfv_*` flow scenes) must exit with code 2 and print one
+//! error line that names the file and contains the message, and never a panic.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -38,18 +38,19 @@ fn every_bad_input_gives_its_message_and_exit_code_2() {
     let mut failures = Vec::new();
     for file in corpus() {
         let expect = expectation(&file);
-        let is_sweep = file
-            .file_name()
-            .unwrap()
-            .to_string_lossy()
-            .starts_with("sweep_");
-        let o = Command::new(env!("CARGO_BIN_EXE_rheocal"))
-            .arg(if is_sweep { "sweep" } else { "run" })
-            .arg(&file)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
+        let name = file.file_name().unwrap().to_string_lossy().to_string();
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_rheocal"));
+        if name.starts_with("pfv_") {
+            cmd.arg("permeability").arg(&file);
+        } else {
+            let sub = if name.starts_with("sweep_") {
+                "sweep"
+            } else {
+                "run"
+            };
+            cmd.arg(sub).arg(&file).arg("--out").arg(&out);
+        }
+        let o = cmd.output().unwrap();
         let stderr = String::from_utf8_lossy(&o.stderr);
         let errors: Vec<&str> = stderr.lines().filter(|l| l.starts_with("error:")).collect();
         let ok = o.status.code() == Some(2)

@@ -8,6 +8,8 @@
 
 use super::clip::{clip_polygon, polygon_area, Polyhedron};
 use crate::sim::base::vec3::{cross, dot, norm2, scale, sub, V3};
+/// Van Oosterom–Strackee solid angle (the mesh crate's).
+pub use rheocal_mesh::solid_angle;
 
 /// Floor on the throat length L as a fraction of the throat's hydraulic diameter 2R_h: two
 /// pores of one cospherical group share a power centre (L = 0, K = ∞). The floor is Yade's
@@ -52,16 +54,6 @@ pub fn lens_area(r1: f64, r2: f64, d: f64) -> f64 {
     };
     let a1 = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
     seg(r1, a1) + seg(r2, d - a1)
-}
-
-/// |Van Oosterom–Strackee solid angle| at `apex` of the triangle a, b, c: tan(Ω/2) =
-/// |a·(b×c)| / (|a||b||c| + (a·b)|c| + (a·c)|b| + (b·c)|a|), vectors from the apex.
-pub fn solid_angle(apex: V3, a: V3, b: V3, c: V3) -> f64 {
-    let (a, b, c) = (sub(a, apex), sub(b, apex), sub(c, apex));
-    let (la, lb, lc) = (norm2(a).sqrt(), norm2(b).sqrt(), norm2(c).sqrt());
-    let num = dot(a, cross(b, c)).abs();
-    let den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-    2.0 * num.atan2(den)
 }
 
 fn inside_box(p: V3, planes: &[(V3, f64); 6]) -> bool {
@@ -150,6 +142,17 @@ pub fn facet_geometry(
             cross_sec[l] -= 0.25 * lens;
         }
     }
+    // Where the cross-sections cover the whole (clipped) triangle, the throat is closed: they
+    // are scaled to fill it exactly, so the shares still add up to the triangle's area.
+    let covered: f64 = cross_sec.iter().sum();
+    if covered > box_area {
+        let f = if covered > 0.0 {
+            box_area / covered
+        } else {
+            0.0
+        };
+        cross_sec.iter_mut().for_each(|c| *c *= f);
+    }
     g.fluid_area = (box_area - cross_sec.iter().sum::<f64>()).max(0.0);
     // The throat region: the pyramids on pi and pj, each clipped to the box.
     let mut volume = 0.0;
@@ -198,6 +201,48 @@ pub fn facet_geometry(
     g
 }
 
+/// The pore centre of a tetrahedron with at least one grain and one wall: its power centre in
+/// the limit of boundary spheres of infinite radius — on each wall's plane, at equal power
+/// |P − x_k|² − r_k² from each grain. The finite spheres of the mesh put it within the sagitta
+/// (≲ d²/(2R), R = `BOUNDARY_RADIUS_FACTOR` edges) of this point; computed this way, relative
+/// to a grain and with no weight of order R², it keeps full precision, where the power centre of
+/// the far-away sphere loses digits that then matter in the short throats between
+/// nearly-coincident centres. Cramer's rule on the three equations
+/// 2 (x_k − x_0)·y = |x_k − x_0|² − r_k² + r_0² (grains k ≥ 1) and n_w·y = d_w − n_w·x_0 (walls),
+/// y = P − x_0; None when the four corners are all walls or all grains.
+pub fn wall_pore_centre(c: [Corner; 4], planes: &[(V3, f64); 6]) -> Option<V3> {
+    let g: Vec<(V3, f64)> = c
+        .iter()
+        .filter_map(|c| match *c {
+            Corner::Grain { x, r } => Some((x, r)),
+            Corner::Wall { .. } => None,
+        })
+        .collect();
+    if g.is_empty() || g.len() == 4 {
+        return None;
+    }
+    let (x0, r0) = g[0];
+    let mut rows: Vec<(V3, f64)> = Vec::with_capacity(3);
+    for &(x, r) in &g[1..] {
+        let e = sub(x, x0);
+        rows.push((scale(e, 2.0), dot(e, e) - r * r + r0 * r0));
+    }
+    for c in &c {
+        if let Corner::Wall { w, .. } = *c {
+            let (n, d) = planes[w];
+            rows.push((n, d - dot(n, x0)));
+        }
+    }
+    let (a, b, cc) = (rows[0].0, rows[1].0, rows[2].0);
+    let det = dot(a, cross(b, cc));
+    if det == 0.0 {
+        return None;
+    }
+    let (bc, ca, ab) = (cross(b, cc), cross(cc, a), cross(a, b));
+    let y = [0, 1, 2].map(|k| (rows[0].1 * bc[k] + rows[1].1 * ca[k] + rows[2].1 * ab[k]) / det);
+    Some([x0[0] + y[0], x0[1] + y[1], x0[2] + y[2]])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -209,6 +254,32 @@ mod tests {
             hi: [100.0; 3],
         }
         .planes()
+    }
+
+    #[test]
+    fn a_wall_pore_centre_lies_on_its_wall_at_equal_power_from_its_grains() {
+        let planes = big_box();
+        let g = |x: V3, r: f64| Corner::Grain { x, r };
+        // Wall 1 is x = 100; three grains near it.
+        let c = [
+            g([99.0, 0.0, 0.0], 0.5),
+            Corner::Wall {
+                x: [1e6, 0.0, 0.0],
+                w: 1,
+            },
+            g([98.5, 1.0, 0.2], 0.3),
+            g([98.8, -0.4, 1.1], 0.4),
+        ];
+        let p = wall_pore_centre(c, &planes).unwrap();
+        assert!((p[0] - 100.0).abs() < 1e-12);
+        let pow = |x: V3, r: f64| norm2(sub(p, x)) - r * r;
+        let p0 = pow([99.0, 0.0, 0.0], 0.5);
+        assert!((pow([98.5, 1.0, 0.2], 0.3) - p0).abs() < 1e-10 * p0.abs().max(1.0));
+        assert!((pow([98.8, -0.4, 1.1], 0.4) - p0).abs() < 1e-10 * p0.abs().max(1.0));
+        // A corner tet (three walls, one grain) has its centre at the box corner.
+        let w = |w: usize| Corner::Wall { x: [0.0; 3], w };
+        let p = wall_pore_centre([g([99.0, 99.0, 99.0], 0.5), w(1), w(3), w(5)], &planes).unwrap();
+        assert_eq!(p, [100.0, 100.0, 100.0]);
     }
 
     #[test]

@@ -15,4 +15,5 @@ pub mod clip;
 pub mod domain;
 pub mod geometry;
 pub mod network;
+pub mod permeability;
 pub mod solve;

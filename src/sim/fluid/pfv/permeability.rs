@@ -4,6 +4,7 @@
 //! in each stage; also the fluid force on every grain and wall (`Network::forces`).
 
 use super::domain::{Axis, BoxDomain};
+use super::geometry::{wall_pore_centre, Corner};
 use super::network::{build, MeshView, Network, NetworkError};
 use super::solve::{fluxes, PressureSolver};
 use crate::sim::base::vec3::V3;
@@ -78,15 +79,36 @@ pub fn mesh_network(
         .map_err(|e| format!("triangulation failed: {e:?}"))?;
     let mesh_s = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
+    // Pore centres: the power centre, or its limit on the walls for a boundary pore.
+    let planes = domain.planes();
+    let n = x.len();
     let pc: Vec<V3> = tri
         .tets
         .iter()
         .map(|t| {
             let v = t.map(|v| v as usize);
-            rheocal_mesh::power_centre(
-                centres[v[0]], weights[v[0]], centres[v[1]], weights[v[1]],
-                centres[v[2]], weights[v[2]], centres[v[3]], weights[v[3]],
-            )
+            let corner = |v: usize| {
+                if v < n {
+                    Corner::Grain { x: x[v], r: r[v] }
+                } else {
+                    Corner::Wall {
+                        x: centres[v],
+                        w: v - n,
+                    }
+                }
+            };
+            wall_pore_centre(v.map(corner), &planes).unwrap_or_else(|| {
+                rheocal_mesh::power_centre(
+                    centres[v[0]],
+                    weights[v[0]],
+                    centres[v[1]],
+                    weights[v[1]],
+                    centres[v[2]],
+                    weights[v[2]],
+                    centres[v[3]],
+                    weights[v[3]],
+                )
+            })
         })
         .collect();
     let view = MeshView {
@@ -100,7 +122,11 @@ pub fn mesh_network(
             axis.name()
         ),
     })?;
-    let hidden = tri.hidden.iter().filter(|&&v| (v as usize) < x.len()).count();
+    let hidden = tri
+        .hidden
+        .iter()
+        .filter(|&&v| (v as usize) < x.len())
+        .count();
     Ok(Meshed {
         net,
         hidden,
@@ -134,8 +160,13 @@ pub fn permeability(
     let mut grain_force = vec![[0.0; 3]; x.len()];
     let mut wall_force = [[0.0; 3]; 6];
     net.forces(&pressure, &mut grain_force, &mut wall_force);
-    let solid: f64 = r.iter().map(|r| 4.0 / 3.0 * std::f64::consts::PI * r * r * r).sum();
-    let (s3, s2) = r.iter().fold((0.0, 0.0), |(a, b), r| (a + r * r * r, b + r * r));
+    let solid: f64 = r
+        .iter()
+        .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r * r * r)
+        .sum();
+    let (s3, s2) = r
+        .iter()
+        .fold((0.0, 0.0), |(a, b), r| (a + r * r * r, b + r * r));
     Ok(Permeability {
         k,
         flux,

@@ -14,6 +14,13 @@ use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
 use faer::sparse::{SparseColMat, Triplet};
 use faer::{MatMut, Side};
 
+/// Steps of iterative refinement after the direct solve, the residual taken throat by throat
+/// from pressure differences: the conductances of one packing span many decades (a throat
+/// between two nearly coincident power centres has a huge K), so the direct solve alone loses
+/// digits that the refinement recovers (tested by the unit-invariance test: the same packing
+/// in mm and in m gives the same k to 1e-10).
+pub const REFINEMENT_STEPS: usize = 1;
+
 /// A factorised pressure system of one network.
 pub struct PressureSolver {
     /// Unknown of each pore (NO_PORE: imposed or isolated).
@@ -142,6 +149,37 @@ impl PressureSolver {
             } else {
                 imposed(i)
             };
+        }
+        for _ in 0..REFINEMENT_STEPS {
+            // Residual of the balance, −dV_i/dt − Σ_j K_ij (p_i − p_j), throat by throat.
+            self.rhs.iter_mut().for_each(|b| *b = 0.0);
+            if let Some(dv) = dvdt {
+                for (i, u) in self.unknown.iter().enumerate() {
+                    if *u != NO_PORE {
+                        self.rhs[*u as usize] -= dv[i];
+                    }
+                }
+            }
+            for t in &net.throats {
+                let q = t.k * (p[t.a as usize] - p[t.b as usize]);
+                let (ua, ub) = (self.unknown[t.a as usize], self.unknown[t.b as usize]);
+                if ua != NO_PORE {
+                    self.rhs[ua as usize] -= q;
+                }
+                if ub != NO_PORE {
+                    self.rhs[ub as usize] += q;
+                }
+            }
+            self.llt.solve_in_place(MatMut::from_column_major_slice_mut(
+                &mut self.rhs,
+                self.n,
+                1,
+            ));
+            for (i, u) in self.unknown.iter().enumerate() {
+                if *u != NO_PORE {
+                    p[i] += self.rhs[*u as usize];
+                }
+            }
         }
     }
 }

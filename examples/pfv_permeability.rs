@@ -1,0 +1,67 @@
+//! Timings of the PFV permeability of a random packing (triangulation, conductances,
+//! factorisation + first solve, a later solve) beside Yade's figures of issue 19 (Yade
+//! 2023.02a, one core, N ≈ 1900: 0.1–0.17 s mesh + conductances, 0.11–0.15 s assembly +
+//! factorisation + first solve, 2–6 ms a later solve), and the unit check (mm vs m).
+//!
+//! `cargo run --release --example pfv_permeability [N]` (default 1900).
+
+use rheocal::sim::fluid::pfv::domain::{Axis, BoxDomain};
+use rheocal::sim::fluid::pfv::permeability::{mesh_network, permeability};
+use rheocal::sim::fluid::pfv::solve::PressureSolver;
+use rheocal::sim::state::box_packing::box_packing;
+use std::time::Instant;
+
+fn main() {
+    let n: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1900);
+    // Mean diameter 1 mm, φ ≈ 0.55: a cube of side (n π/6 / 0.55)^(1/3) mm.
+    let side = 1e-3 * (n as f64 * std::f64::consts::PI / 6.0 / 0.55).cbrt();
+    let d = BoxDomain {
+        lo: [0.0; 3],
+        hi: [side; 3],
+    };
+    let (x, r) = box_packing(n, 0.55, 0.2, d.lo, d.hi, 11);
+    let p = permeability(&x, &r, &d, Axis::X, 1e-3, 1000.0).expect("solves");
+    println!(
+        "N = {n}: {} pores, {} facets, {} throats; k = {:.6e} m², k/k_KC = {:.3}, in/out − 1 = {:.1e}",
+        p.pores,
+        p.facets,
+        p.throats,
+        p.k,
+        p.k / p.kozeny_carman(),
+        p.flux_in / p.flux_out - 1.0
+    );
+    // Later solves on the same factorisation (the step of a coupled run), best of 20.
+    let m = mesh_network(&x, &r, &d, Axis::X, 1e-3).expect("meshes");
+    let mut s = PressureSolver::new(&m.net).expect("factorises");
+    let mut pr = vec![0.0; m.net.pores()];
+    let mut best = f64::INFINITY;
+    for _ in 0..20 {
+        let t = Instant::now();
+        s.solve(&m.net, 1000.0, 0.0, None, &mut pr);
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    println!(
+        "seconds: mesh {:.4}, conductances {:.4}, mesh + conductances {:.4} (Yade 0.10–0.17), factorisation {:.4} + first solve {:.4} = {:.4} (Yade 0.11–0.15), later solve {:.5} (Yade 0.002–0.006)",
+        p.mesh_s,
+        p.conductance_s,
+        p.mesh_s + p.conductance_s,
+        p.factor_s,
+        p.solve_s,
+        p.factor_s + p.solve_s,
+        best
+    );
+    let xm: Vec<[f64; 3]> = x.iter().map(|p| p.map(|v| v * 1e3)).collect();
+    let rm: Vec<f64> = r.iter().map(|v| v * 1e3).collect();
+    let dm = BoxDomain {
+        lo: [0.0; 3],
+        hi: [side * 1e3; 3],
+    };
+    let q = permeability(&xm, &rm, &dm, Axis::X, 1e-3, 1000.0).expect("solves");
+    println!(
+        "unit check: k(mm)·1e-6 / k(m) − 1 = {:.2e}",
+        q.k * 1e-6 / p.k - 1.0
+    );
+}
