@@ -11,6 +11,7 @@
 
 pub mod lubrication;
 pub mod lubrication_kernel;
+pub mod pfv;
 pub mod stokes_drag;
 
 use crate::sim::base::params::SimParams;
