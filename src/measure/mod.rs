@@ -28,8 +28,10 @@
 //! * **Mixtures** (`mixture`): the distribution of small neighbours around large particles.
 
 pub mod autocorr;
+pub mod bed_records;
 pub mod blocks;
 pub mod cg_kernel;
+pub mod fluidization;
 pub mod mixture;
 pub mod observables;
 pub mod profile;

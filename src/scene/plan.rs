@@ -236,7 +236,7 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, ts: &Timestep) -> Plan {
         crate::sim::CellKind::WallShear(wp) => {
             super::plan_walls::estimate(wp, d, p.particles.density)
         }
-        crate::sim::CellKind::PeriodicShear => None,
+        crate::sim::CellKind::PeriodicShear | crate::sim::CellKind::Bed(_) => None,
     };
     let force_driven = matches!(
         &p.cell.kind,

@@ -4,6 +4,8 @@
 #[path = "../support/common.rs"]
 mod common;
 
+mod bed_fluidization;
+mod column_fixed_bed;
 mod lubrication_squeeze;
 mod stokes_drag;
 mod suspension_boyer_fit;

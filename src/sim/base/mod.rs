@@ -6,6 +6,7 @@
 //! May import: nothing of the engine but `base` itself (and `contact::lubrication` and
 //! `fluid::stokes_drag` for the parameter types of the fluid).
 
+pub mod bed_params;
 pub mod error;
 pub mod identity;
 pub mod params;

@@ -171,6 +171,9 @@ pub enum CellKind {
     PeriodicShear,
     /// Planar shear between two rough walls of glued particles normal to y (periodic in x, z).
     WallShear(WallShearParams),
+    /// A bed on a rough base under gravity, periodic in x and z, optionally fluidised by a
+    /// 1-D fluid column (issue 20).
+    Bed(crate::sim::base::bed_params::BedParams),
 }
 
 impl SimParams {
@@ -179,7 +182,16 @@ impl SimParams {
     pub fn gravity(&self) -> [f64; 3] {
         match &self.cell.kind {
             CellKind::WallShear(wp) => wp.gravity,
+            CellKind::Bed(b) => b.gravity,
             CellKind::PeriodicShear => [0.0; 3],
+        }
+    }
+
+    /// The fluid column of a bed, if it has one.
+    pub fn fluid_column(&self) -> Option<&crate::sim::base::bed_params::ColumnParams> {
+        match &self.cell.kind {
+            CellKind::Bed(b) => b.column.as_ref(),
+            _ => None,
         }
     }
 }

@@ -4,6 +4,7 @@
 //!
 //! May import: every room below and `engine`.
 
+pub mod bed;
 pub mod periodic;
 pub mod wall_fluctuations;
 pub mod wall_shear;

@@ -78,6 +78,10 @@ impl Simulation {
             sim.walls = Some(layout);
             return Ok(sim);
         }
+        if let CellKind::Bed(bp) = &params.cell.kind {
+            let (world, _) = crate::sim::state::bed_world::insert_bed(params, bp)?;
+            return Simulation::with_world(params, world);
+        }
         let world = insert_random(params)?;
         Simulation::with_world(params, world)
     }
@@ -137,7 +141,7 @@ impl Simulation {
     /// keep their pipeline as it is (no extra force evaluation: a dry run is the same as
     /// without fluid code, step for step).
     pub(crate) fn reset_couplings(&mut self) -> Result<(), SimError> {
-        if self.params.suspension.is_none() {
+        if self.params.suspension.is_none() && self.params.fluid_column().is_none() {
             return Ok(());
         }
         let margin = self.pipe.list.skin;

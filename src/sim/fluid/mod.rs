@@ -4,17 +4,22 @@
 //! drag, in this order (the order their loads are summed in).
 //!
 //! What lives here: `lubrication` (the film list, Maxwell history and kernel of seed 000),
-//! `stokes_drag` (the one-body drag relative to the affine flow); next the PFV pore-pressure
-//! network and the 1-D fluid column of a bed. May import: the engine's lower parts (`vec3`,
+//! `stokes_drag` (the one-body drag relative to the affine flow), the 1-D fluid column of a
+//! bed (`column_voidage` the kernel, `column_solve` the fluid, `column_drag` the coupling;
+//! registered first when a bed has `[fluid]`); next the PFV pore-pressure network. May import: the engine's lower parts (`vec3`,
 //! `params`, `world`, `cell`, `neighbour`, `contact`, `integrate::gather`, `coupling`,
 //! `saved_pairs`); never the step's pipeline, the cell kinds or the run.
 
+pub mod column_drag;
+pub mod column_solve;
+pub mod column_voidage;
 pub mod lubrication;
 pub mod stokes_drag;
 
 use crate::sim::base::params::SimParams;
 use crate::sim::state::world::World;
 use crate::sim::step::coupling::Coupling;
+use column_drag::ColumnCoupling;
 use lubrication::{lubricated_normal, LubricationStage};
 use stokes_drag::StokesDragCoupling;
 
@@ -26,6 +31,14 @@ pub fn couplings_for(
     margin: f64,
 ) -> Result<Vec<Box<dyn Coupling>>, String> {
     let mut out: Vec<Box<dyn Coupling>> = Vec::new();
+    if let crate::sim::base::params::CellKind::Bed(bed) = &params.cell.kind {
+        if let Some(column) = bed.column {
+            // The column starts at the top of the base, where the inflow enters.
+            let (d, rho) = (params.particles.diameter, params.particles.density);
+            let c = ColumnCoupling::new(column, w, bed.base_diameter, d, rho, bed.gravity)?;
+            out.push(Box::new(c));
+        }
+    }
     let Some(s) = &params.suspension else {
         return Ok(out);
     };

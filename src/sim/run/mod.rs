@@ -4,6 +4,7 @@
 //!
 //! May import: everything in the engine.
 
+pub mod bed_loop;
 pub mod checkpoint;
 pub mod prepare;
 pub mod presets;

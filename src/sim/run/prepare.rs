@@ -32,6 +32,12 @@ impl Simulation {
         if self.walls.is_some() {
             return crate::sim::cells::wall_shear::prepare_walls(self);
         }
+        if matches!(
+            self.params.cell.kind,
+            crate::sim::base::params::CellKind::Bed(_)
+        ) {
+            return self.settle_bed();
+        }
         self.pipe.set_couplings(Vec::new());
         let report = prepare(self);
         self.reset_couplings()?;

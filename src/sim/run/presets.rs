@@ -73,3 +73,54 @@ pub fn dense_shear(
         suspension: None,
     }
 }
+
+/// Seed 001's material (d = 5 mm, ρs = 2500 kg/m³, kn = kt = 5e4 N/m, e = 0.5, μp = 0.5) as a
+/// bed of `count` grains over a base of `size_d` × `size_d` mean diameters (base grains of
+/// the grains' size), under gravity `gravity`, run for `time` s with a sample every 10 ms,
+/// fluidised by `column` (`None`: dry).
+pub fn seed001_bed(
+    count: usize,
+    size_d: f64,
+    gravity: [f64; 3],
+    column: Option<crate::sim::base::bed_params::ColumnParams>,
+    time: f64,
+) -> SimParams {
+    let d = 5e-3;
+    let mut p = dense_shear(count, linear_springs(1.0, 5e4), 1.0, 0.0, 1);
+    p.particles.diameter = d;
+    p.particles.polydispersity = 0.0;
+    p.contact.model = ElasticModel::Linear {
+        kn: 5e4,
+        tangential_ratio: 1.0,
+        tangential_damping_ratio: 0.5,
+    };
+    p.cell.kind = CellKind::Bed(crate::sim::base::bed_params::BedParams {
+        size_xz: [size_d * d, size_d * d],
+        base_diameter: d,
+        gravity,
+        time,
+        sample_time: 0.01,
+        column,
+    });
+    // The lithostatic pressure of a few layers, for the time step's velocity scale.
+    p.control.target = Target::Pressure(DENSITY * 9.81 * 4.0 * d);
+    p.run.timestep_fraction = 0.08;
+    p
+}
+
+/// Seed 001's air as the column's fluid (1.8e-5 Pa s, 1.204 kg/m³), Gidaspow drag, cells of
+/// 2 d, inflow ramped from 0 at `rate` m/s² to `max` m/s.
+pub fn seed001_air(rate: f64, max: f64) -> crate::sim::base::bed_params::ColumnParams {
+    use crate::sim::base::bed_params::*;
+    ColumnParams {
+        viscosity: 1.8e-5,
+        fluid: FluidModel::Incompressible { density: 1.204 },
+        drag: DragLaw::Gidaspow,
+        cell_size: 2.0 * 5e-3,
+        inflow: Inflow {
+            initial: 0.0,
+            rate,
+            max,
+        },
+    }
+}

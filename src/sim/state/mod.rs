@@ -5,6 +5,7 @@
 //!
 //! May import: `base`.
 
+pub mod bed_world;
 pub mod cell;
 pub mod insert;
 pub mod packing;

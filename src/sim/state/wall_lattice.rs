@@ -47,7 +47,7 @@ pub const WALL_BAND_DIAMETERS: f64 = 4.0;
 
 /// The centre positions of one triangular lattice wall at height y (rows along x, staggered
 /// by half a spacing every other row along z).
-fn lattice(nx: usize, nz: usize, s: f64, row: f64, y: f64) -> Vec<V3> {
+pub(crate) fn lattice(nx: usize, nz: usize, s: f64, row: f64, y: f64) -> Vec<V3> {
     let mut p = Vec::with_capacity(nx * nz);
     for k in 0..nz {
         let shift = if k % 2 == 1 { 0.5 * s } else { 0.0 };

@@ -123,6 +123,11 @@ pub trait Coupling: Send + Sync {
     fn restore(&mut self, _bytes: &[u8], _local: &[u32], _inv_mass: &[f64]) -> Result<(), String> {
         Ok(())
     }
+    /// The coupling itself, for a run that reads its state (the bed's records read the fluid
+    /// column's pressures); `None` by default.
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        None
+    }
 }
 
 /// The smallest radius of `w`, m, and the mass of a sphere of that radius and density ρs, kg

@@ -1,0 +1,68 @@
+//! The cost of the fluid column and its drag (issue 20) relative to a dry step at the same N:
+//! seed 001's bed (d = 5 mm, kn = 5e4 N/m) rained onto its base once, then run with air
+//! through it at U = 1 m/s (below U_mf, a bed at rest: both runs do the same contact work) and
+//! without fluid, from the same settled state (the raining is dry and deterministic) at the
+//! same Δt, measured alternately (dry, wet, dry, wet, …) in one run so that the ratio is
+//! meaningful on a shared machine. Prints particle-steps/s of each and the ratio.
+//!
+//! `cargo run --release --example bench_bed_column [-- N [STEPS_PER_MEASURE]]`
+
+use rheocal::sim::base::bed_params::Inflow;
+use rheocal::sim::presets::{seed001_air, seed001_bed};
+use rheocal::sim::Simulation;
+use std::time::Instant;
+
+fn main() {
+    let mut args = std::env::args().skip(1).map(|a| a.parse::<u64>().ok());
+    let n = args.next().flatten().unwrap_or(2000) as usize;
+    let steps = args.next().flatten().unwrap_or(2000);
+    let mut air = seed001_air(0.0, 1.0);
+    air.inflow = Inflow {
+        initial: 1.0,
+        rate: 0.0,
+        max: 1.0,
+    };
+    let side = (n as f64 / 5.0).sqrt().max(6.0);
+    let mut wet_params = seed001_bed(n, side, [0.0, -9.81, 0.0], Some(air), 1.0);
+    wet_params.run.threads = 1;
+    let mut dry_params = wet_params.clone();
+    if let rheocal::sim::CellKind::Bed(b) = &mut dry_params.cell.kind {
+        b.column = None;
+    }
+    let t = Instant::now();
+    let mut wet = Simulation::new(&wet_params).unwrap();
+    let mut dry = Simulation::new(&dry_params).unwrap();
+    wet.prepare().unwrap();
+    dry.prepare().unwrap();
+    dry.set_timestep(wet.timestep()).unwrap();
+    eprintln!(
+        "N = {n} over {side:.1} d × {side:.1} d: both settled in {:.1} s, couplings {:?} / {:?}",
+        t.elapsed().as_secs_f64(),
+        wet.coupling_names(),
+        dry.coupling_names()
+    );
+    let dt = wet.timestep();
+    let (mut t_dry, mut t_wet) = (0.0, 0.0);
+    for round in 0..6 {
+        for (sim, acc) in [(&mut dry, &mut t_dry), (&mut wet, &mut t_wet)] {
+            let t = Instant::now();
+            let time = steps as f64 * dt;
+            sim.run_bed(time, time, &mut |_, _| {}).unwrap();
+            // The first round warms both up (caches, the column's scratch) and is not counted.
+            if round > 0 {
+                *acc += t.elapsed().as_secs_f64();
+            }
+        }
+    }
+    let total = 5.0 * steps as f64 * wet.particle_count() as f64;
+    println!(
+        "{:>6} {:>16} {:>16} {:>10}",
+        "N", "dry p-steps/s", "column p-steps/s", "extra"
+    );
+    println!(
+        "{n:>6} {:>16.3e} {:>16.3e} {:>9.1}%",
+        total / t_dry,
+        total / t_wet,
+        100.0 * (t_wet / t_dry - 1.0)
+    );
+}

@@ -1,0 +1,306 @@
+//! The fluid column of a bed as a coupling of the step (issue 20): each step the grains are
+//! binned into the column (`column_voidage`), the fluid's mass balance gives its velocity
+//! (`column_solve`), every free grain receives (seed 001 eq. 7, the MFIX-DEM form)
+//!
+//!   F = −V_p ∇p_f + β V_p/(1 − ε_f) (u_f − v_p),
+//!
+//! β(ε_f, |u_f − v_p|) from the laws crate (eqs. 8–9 for Gidaspow), ε_f and u_f interpolated to
+//! the grain with its kernel weights; the drag is spread back onto the cells with the same
+//! weights, the fluid's momentum balance gives ∇p_f, and the fluid takes the opposite of the
+//! drag: the exchange sums to zero to round-off. Base grains are the distributor: the column
+//! neither sees nor pushes them.
+
+use crate::sim::base::bed_params::{ColumnParams, DragLaw};
+use crate::sim::base::vec3::{add, scale, sub, V3};
+use crate::sim::fluid::column_solve::{ColumnFluid, VOIDAGE_FLOOR};
+use crate::sim::fluid::column_voidage::{ColumnGrid, Voidage, NOT_IN_COLUMN};
+use crate::sim::state::world::World;
+use crate::sim::step::coupling::{Coupling, LoadsMut, COUPLING_DT_SAFETY};
+use rheocal_laws::drag::{Beetstra, DiFelice, Gidaspow, GidaspowBlend};
+
+/// The drag law of the column, built once: β(ε_f, U) per unit mixture volume, kg m⁻³ s⁻¹.
+#[derive(Clone, Copy, Debug)]
+pub enum Beta {
+    Gidaspow(Gidaspow),
+    GidaspowBlend(GidaspowBlend),
+    DiFelice(DiFelice, f64),
+    Beetstra { eta: f64, rho: f64, d: f64 },
+    Stokes { eta: f64, d: f64 },
+}
+
+impl Beta {
+    /// The law of `law` for a fluid of viscosity η_f, density ρ_f and grains of diameter d
+    /// (the laws crate refuses non-positive inputs, which the scene refuses first).
+    pub fn new(law: DragLaw, eta: f64, rho: f64, d: f64) -> Result<Beta, String> {
+        let e = |e: rheocal_laws::LawError| format!("fluid.drag: {e}");
+        Ok(match law {
+            DragLaw::Gidaspow => Beta::Gidaspow(Gidaspow::new(eta, rho, d).map_err(e)?),
+            DragLaw::GidaspowBlend => {
+                Beta::GidaspowBlend(GidaspowBlend::new(eta, rho, d).map_err(e)?)
+            }
+            DragLaw::DiFelice => Beta::DiFelice(
+                DiFelice::new(eta, rho, d).map_err(e)?,
+                std::f64::consts::PI / 6.0 * d * d * d,
+            ),
+            DragLaw::Beetstra => Beta::Beetstra { eta, rho, d },
+            DragLaw::Stokes => Beta::Stokes { eta, d },
+        })
+    }
+
+    /// The law's density: a gas's changes along the column.
+    pub fn with_density(self, rho: f64) -> Beta {
+        match self {
+            Beta::Gidaspow(g) => {
+                let f = g.fluid();
+                Gidaspow::new(f.eta_f, rho, f.d).map_or(self, Beta::Gidaspow)
+            }
+            Beta::GidaspowBlend(g) => {
+                let f = g.fluid();
+                GidaspowBlend::new(f.eta_f, rho, f.d).map_or(self, Beta::GidaspowBlend)
+            }
+            Beta::DiFelice(g, v) => {
+                let f = g.fluid();
+                DiFelice::new(f.eta_f, rho, f.d).map_or(self, |l| Beta::DiFelice(l, v))
+            }
+            Beta::Beetstra { eta, d, .. } => Beta::Beetstra { eta, rho, d },
+            Beta::Stokes { .. } => self,
+        }
+    }
+
+    /// β(ε_f, U), U = |u_f − v_p| ≥ 0.
+    #[inline]
+    pub fn beta(&self, eps: f64, u: f64) -> f64 {
+        let phi = 1.0 - eps;
+        match self {
+            // Seed 001 eq. 8 (sheet §9).
+            Beta::Gidaspow(l) => l.eval(eps, u),
+            Beta::GidaspowBlend(l) => l.eval(eps, u),
+            // F = β V_p U/φ per particle (sheet §9), so β = φ F/(V_p U); as U → 0, φ F'(0)/V_p.
+            Beta::DiFelice(l, vp) => {
+                if u > 0.0 {
+                    phi * l.eval(eps, u) / (vp * u)
+                } else {
+                    phi * l.deriv(eps, 0.0) / vp
+                }
+            }
+            // β = 18 η_f ε_f² φ F(φ, Re)/d², Re = ε_f ρ_f d U/η_f (sheet §9, MFIX 'BVK').
+            Beta::Beetstra { eta, rho, d } => {
+                Beetstra::new().beta(phi, eps * rho * d * u / eta, *eta, *d)
+            }
+            // 3π η_f d U per sphere: β = 18 η_f φ/d².
+            Beta::Stokes { eta, d } => 18.0 * eta * phi / (d * d),
+        }
+    }
+}
+
+/// Slip speed at which the drag rate bound is taken, as a multiple of the largest inflow over
+/// the voidage floor: grains thrown against the flow can slip faster than the fluid moves.
+const RATE_SLIP_FACTOR: f64 = 2.0;
+
+/// The column as a coupling.
+pub struct ColumnCoupling {
+    pub params: ColumnParams,
+    pub grid: ColumnGrid,
+    pub fluid: ColumnFluid,
+    pub voidage: Voidage,
+    beta: Beta,
+    g: V3,
+    /// Grain density ρ_s, kg/m³ (the drag's rate bound).
+    density: f64,
+    /// World time at the first evaluation: U(t) counts from there, s.
+    pub start: Option<f64>,
+    /// The inflow U of the last evaluation, m/s.
+    pub u_base: f64,
+    /// Per particle: the drag part of the last evaluation, N.
+    pub drag: Vec<V3>,
+    /// Per cell: the drag the cell's grains received, N, and its vertical part alone.
+    pub cell_drag: Vec<V3>,
+    drag_y: Vec<f64>,
+}
+
+impl ColumnCoupling {
+    /// A column from height `bottom` to the top of `w`'s cell, fluid at rest, for grains of
+    /// mean diameter d and density ρ_s under gravity g.
+    pub fn new(
+        params: ColumnParams,
+        w: &World,
+        bottom: f64,
+        d: f64,
+        density: f64,
+        g: V3,
+    ) -> Result<ColumnCoupling, String> {
+        let area = w.cell.l[0] * w.cell.l[2];
+        let grid = ColumnGrid::new(bottom, w.cell.l[1], params.cell_size, area);
+        let fluid = ColumnFluid::new(&params, grid.cells, grid.dy, g[1]);
+        let rho = params.fluid.density(fluid.p_face[0]);
+        Ok(ColumnCoupling {
+            beta: Beta::new(params.drag, params.viscosity, rho, d)?,
+            params,
+            grid,
+            fluid,
+            voidage: Voidage::default(),
+            g,
+            density,
+            start: None,
+            u_base: 0.0,
+            drag: Vec::new(),
+            cell_drag: Vec::new(),
+            drag_y: Vec::new(),
+        })
+    }
+
+    /// p_base − p_top less the fluid's hydrostatic head, Pa.
+    pub fn pressure_drop(&self) -> f64 {
+        self.fluid.pressure_drop(self.g[1], self.grid.dy)
+    }
+
+    /// The drag part of the force on each free grain and the cells' drag sums, from the fluid's
+    /// current velocities.
+    fn drag_pass(&mut self, w: &World) {
+        let (vd, f) = (&self.voidage, &self.fluid);
+        let rho_varies = matches!(
+            self.params.fluid,
+            crate::sim::base::bed_params::FluidModel::IdealGas { .. }
+        );
+        self.drag.resize(w.len(), [0.0; 3]);
+        self.cell_drag.clear();
+        self.cell_drag.resize(self.grid.cells, [0.0; 3]);
+        for i in 0..w.len() {
+            if vd.cell[i] == NOT_IN_COLUMN {
+                self.drag[i] = [0.0; 3];
+                continue;
+            }
+            let (k, wk) = (vd.cell[i] as usize, vd.weight[i]);
+            let eps = vd.at(i, &f.eps);
+            let u = if wk < 1.0 {
+                add(scale(f.vel[k], wk), scale(f.vel[k + 1], 1.0 - wk))
+            } else {
+                f.vel[k]
+            };
+            let slip = sub(u, w.vel[i]);
+            let speed = (slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]).sqrt();
+            let law = if rho_varies {
+                self.beta.with_density(vd.at(i, &f.rho))
+            } else {
+                self.beta
+            };
+            // Seed 001 eq. 7, drag part: β V_p/(1 − ε_f) (u_f − v_p).
+            let c = law.beta(eps, speed) * vd.volume[i] / (1.0 - eps);
+            let fd = scale(slip, c);
+            self.drag[i] = fd;
+            self.cell_drag[k] = add(self.cell_drag[k], scale(fd, wk));
+            if wk < 1.0 {
+                self.cell_drag[k + 1] = add(self.cell_drag[k + 1], scale(fd, 1.0 - wk));
+            }
+        }
+    }
+
+    /// The largest drag relaxation rate β/(φ ρ_s) of a grain, at the voidage floor and a slip
+    /// of `RATE_SLIP_FACTOR` × the largest inflow over the floor, 1/s.
+    fn grain_rate(&self) -> f64 {
+        let u = RATE_SLIP_FACTOR * self.params.inflow.max.max(self.params.inflow.initial)
+            / VOIDAGE_FLOOR;
+        self.beta.beta(VOIDAGE_FLOOR, u) / ((1.0 - VOIDAGE_FLOOR) * self.density)
+    }
+}
+
+impl Coupling for ColumnCoupling {
+    fn name(&self) -> &'static str {
+        "fluid-column"
+    }
+
+    fn explicit_terms(&self) -> &'static str {
+        "fluid-column drag of the densest cell"
+    }
+
+    /// β/(φ ρ_s), the drag's damping rate of a grain (`grain_rate`).
+    fn explicit_rate(&self, _w: &World) -> f64 {
+        self.grain_rate()
+    }
+
+    /// The fluid's lateral velocity is explicit too: its rate is the grains' drag on the
+    /// fluid of a cell, β/(ε ρ_f) at the floor (per unit volume: φ-weighted drag per fluid
+    /// mass), so Δt ≤ safety · 2 ε ρ_f/β.
+    fn timestep_limit(&self, _w: &World) -> f64 {
+        let rho = self.params.fluid.density(self.fluid.p_face[0]);
+        let rate = self.grain_rate() * (1.0 - VOIDAGE_FLOOR) * self.density / (VOIDAGE_FLOOR * rho);
+        COUPLING_DT_SAFETY * 2.0 / rate
+    }
+
+    fn timestep_limit_reason(&self) -> &'static str {
+        "the explicit lateral drag on the column's fluid"
+    }
+
+    fn add_loads(&mut self, w: &World, dt: f64, loads: LoadsMut<'_>) {
+        let t0 = *self.start.get_or_insert(w.time);
+        self.u_base = self.params.inflow.at(w.time - t0);
+        self.voidage.bin(&self.grid, w);
+        self.fluid
+            .flows(self.u_base, &self.voidage.phi, &self.voidage.flux);
+        self.drag_pass(w);
+        self.drag_y.clear();
+        self.drag_y.extend(self.cell_drag.iter().map(|d| d[1]));
+        self.fluid.pressures(
+            &self.drag_y,
+            self.g[1],
+            self.grid.cell_volume(),
+            self.grid.dy,
+        );
+        let vd = &self.voidage;
+        for i in 0..w.len() {
+            if vd.cell[i] == NOT_IN_COLUMN {
+                continue;
+            }
+            // Seed 001 eq. 7, pressure part: −V_p ∇p_f, ∇p_f interpolated with the weights.
+            let grad = vd.at(i, &self.fluid.dpdy);
+            let mut f = self.drag[i];
+            f[1] -= vd.volume[i] * grad;
+            loads.force[i] = add(loads.force[i], f);
+        }
+        self.fluid
+            .lateral(&self.cell_drag, self.grid.cell_volume(), dt);
+    }
+
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        Some(self)
+    }
+
+    fn save(&self, _w: &World) -> Vec<u8> {
+        let mut out = Vec::new();
+        let start = self.start.unwrap_or(f64::NAN);
+        out.extend_from_slice(&start.to_le_bytes());
+        for p in &self.fluid.p_face {
+            out.extend_from_slice(&p.to_le_bytes());
+        }
+        for v in &self.fluid.vel {
+            for c in v {
+                out.extend_from_slice(&c.to_le_bytes());
+            }
+        }
+        out
+    }
+
+    fn restore(&mut self, bytes: &[u8], _local: &[u32], _inv_mass: &[f64]) -> Result<(), String> {
+        let n = self.grid.cells;
+        if bytes.len() != 8 * (1 + (n + 1) + 3 * n) {
+            return Err(format!(
+                "fluid-column checkpoint of {} bytes, not a column of {n} cells",
+                bytes.len()
+            ));
+        }
+        let mut it = bytes
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")));
+        let start = it.next().expect("length checked");
+        self.start = (!start.is_nan()).then_some(start);
+        for p in self.fluid.p_face.iter_mut() {
+            *p = it.next().expect("length checked");
+        }
+        for v in self.fluid.vel.iter_mut() {
+            for c in v.iter_mut() {
+                *c = it.next().expect("length checked");
+            }
+        }
+        Ok(())
+    }
+}
