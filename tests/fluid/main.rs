@@ -4,6 +4,8 @@
 #[path = "../support/common.rs"]
 mod common;
 
+mod bed_fluidization;
+mod column_fixed_bed;
 mod lubrication_squeeze;
 mod pfv;
 mod stokes_drag;
