@@ -32,6 +32,8 @@ enum Command {
     Plan(cli::plan::Args),
     /// Join the rheology.csv of sweep shards run into separate folders.
     Merge(cli::merge::Args),
+    /// Speed against accuracy: a ladder of fidelities of one scene, charted and concluded.
+    Chart(cli::chart::Args),
 }
 
 /// The start of the message `print!`/`println!` panic with when stdout is gone (std's
@@ -73,6 +75,7 @@ fn main() {
         Some(Command::Sweep(a)) => cli::sweep::main(a),
         Some(Command::Plan(a)) => cli::plan::main(a),
         Some(Command::Merge(a)) => cli::merge::main(a),
+        Some(Command::Chart(a)) => cli::chart::main(a),
     });
     match result {
         Ok(Ok(())) => {}

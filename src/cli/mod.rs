@@ -2,6 +2,8 @@
 //! and a `main(&Args) -> Result<(), CliError>`. Parsing and validation happen here,
 //! once; the simulator and the fits receive plain structs.
 
+pub mod chart;
+pub mod chart_words;
 pub mod csv_meta;
 pub mod demo;
 pub mod error;

@@ -30,6 +30,7 @@
 pub mod autocorr;
 pub mod blocks;
 pub mod cg_kernel;
+pub mod fidelity;
 pub mod mixture;
 pub mod observables;
 pub mod profile;

@@ -11,9 +11,11 @@ mod figure;
 mod font;
 mod glyphs;
 mod legend;
+mod pareto;
 mod profile;
 
 pub use charts::{curve_plot, residual_plot, timeseries_plot, Band, Curve, Points, Series};
 pub use error::PlotError;
 pub use figure::{write_svg_and_png, Figure};
+pub use pareto::{pareto_plot, ParetoChart, ParetoSeries};
 pub use profile::{profile_plot, Panel};

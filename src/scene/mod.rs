@@ -12,6 +12,7 @@ pub mod config;
 pub mod diagnose;
 pub mod error;
 pub mod hash;
+pub mod knobs;
 pub mod materials;
 pub mod packing;
 pub mod plan;

@@ -178,6 +178,24 @@ pub fn parse_sweep(text: &str, file: &str, dir: &Path) -> Result<Sweep, SceneErr
         return Err(SceneError::new(file, None, "[sweep] lists no keys"));
     }
     let keys: Vec<String> = lists.iter().map(|(k, _)| k.clone()).collect();
+    let points = expand(&base, &base_dir, file, &lists, "sweep point")?;
+    Ok(Sweep {
+        file: file.to_string(),
+        keys,
+        points,
+    })
+}
+
+/// The cartesian product of `lists` (dotted key, values) over the `base` scene table, each
+/// point set on the table before validation and validated like a scene file (`file` names
+/// it in errors, `what` names a point: "sweep point"); the last key varies fastest.
+pub fn expand(
+    base: &Table,
+    base_dir: &Path,
+    file: &str,
+    lists: &[(String, Vec<Value>)],
+    what: &str,
+) -> Result<Vec<SweepPoint>, SceneError> {
     let total: usize = lists.iter().map(|(_, v)| v.len()).product();
     let mut points = Vec::with_capacity(total);
     for index in 0..total {
@@ -198,25 +216,21 @@ pub fn parse_sweep(text: &str, file: &str, dir: &Path) -> Result<Sweep, SceneErr
         let mut table = base.clone();
         for (k, v) in &values {
             set_dotted(&mut table, k, v.clone()).map_err(|m| {
-                SceneError::new(
-                    file,
-                    None,
-                    format!("sweep point {index} ({}): {m}", describe()),
-                )
+                SceneError::new(file, None, format!("{what} {index} ({}): {m}", describe()))
             })?;
         }
         let text = toml::to_string(&table).map_err(|e| {
             SceneError::new(
                 file,
                 None,
-                format!("sweep point {index}: cannot write the scene: {e}"),
+                format!("{what} {index}: cannot write the scene: {e}"),
             )
         })?;
-        let scene = parse(&text, file, &base_dir).map_err(|e| {
+        let scene = parse(&text, file, base_dir).map_err(|e| {
             SceneError::new(
                 file,
                 None,
-                format!("sweep point {index} ({}): {}", describe(), e.message),
+                format!("{what} {index} ({}): {}", describe(), e.message),
             )
         })?;
         points.push(SweepPoint {
@@ -225,11 +239,7 @@ pub fn parse_sweep(text: &str, file: &str, dir: &Path) -> Result<Sweep, SceneErr
             scene,
         });
     }
-    Ok(Sweep {
-        file: file.to_string(),
-        keys,
-        points,
-    })
+    Ok(points)
 }
 
 /// Load and expand the sweep file at `path`.

@@ -11,6 +11,7 @@ mod dem_support;
 #[path = "../support/snapshot_support.rs"]
 mod snapshot_support;
 
+mod cli_chart;
 mod cli_eval;
 mod cli_fit;
 mod cli_fit_export;
