@@ -36,6 +36,7 @@ pub mod observables;
 pub mod profile;
 pub mod quality;
 pub mod rheology;
+pub mod stability;
 pub mod steady;
 pub mod suspension;
 pub mod timeseries;

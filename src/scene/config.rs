@@ -125,6 +125,18 @@ pub enum TangentialLubricationName {
     Off,
 }
 
+/// `lubrication.update`: how the normal lubrication force is advanced over a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LubricationUpdateName {
+    /// The Maxwell visco-elastic element, exact update (stable at the contact step).
+    #[default]
+    Maxwell,
+    /// The explicit dashpot ν(h)·vn, stable only for Δt < 2 m*/ν: for stability maps and
+    /// side-by-side charts (`rheocal stability`, `rheocal chart`), not for production runs.
+    Explicit,
+}
+
 /// `[lubrication]`: seed 000 lubrication forces (`sim::contact::lubrication`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -139,6 +151,9 @@ pub struct LubricationConfig {
     pub roughness: Option<f64>,
     /// Gap cut-off in mean radii.
     pub cutoff: Option<f64>,
+    /// "maxwell" (default) or "explicit" (`LubricationUpdateName`).
+    #[serde(default)]
+    pub update: LubricationUpdateName,
 }
 
 /// `[measure]`.

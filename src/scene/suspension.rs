@@ -136,6 +136,7 @@ mod tests {
             twisting: None,
             roughness,
             cutoff,
+            update: Default::default(),
         }
     }
 

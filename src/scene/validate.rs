@@ -475,7 +475,12 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         Some(f) if fluid_forces.is_some() => Some(SuspensionParams {
             fluid_density: f.density,
             lubrication,
-            normal_scheme: NormalLubricationScheme::Maxwell,
+            normal_scheme: match cfg.lubrication.as_ref().map(|l| l.update) {
+                Some(crate::scene::config::LubricationUpdateName::Explicit) => {
+                    NormalLubricationScheme::Explicit
+                }
+                _ => NormalLubricationScheme::Maxwell,
+            },
             drag,
         }),
         _ => None,

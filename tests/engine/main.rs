@@ -21,3 +21,4 @@ mod dem_mu_i_curve;
 mod dem_rheology;
 mod inclined_plane;
 mod mixture_contact;
+mod stability_limits;

@@ -199,6 +199,19 @@ impl Simulation {
         self.dt = dt;
         Ok(())
     }
+    /// Use Δt = `dt` without the `MAX_TIMESTEP_FRACTION` cap and the couplings' bounds: for
+    /// stability maps, which look for the Δt where an integration scheme fails
+    /// (`measure::stability`); any other caller wants `set_timestep`. Refuses only a Δt
+    /// that is not a positive finite number.
+    pub fn probe_timestep(&mut self, dt: f64) -> Result<(), SimError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(SimError::BadParams(format!(
+                "probe timestep {dt:e} s must be a positive number"
+            )));
+        }
+        self.dt = dt;
+        Ok(())
+    }
     /// Use `threads` worker threads from now on (0 = all cores).
     pub fn set_threads(&mut self, threads: usize) -> Result<(), SimError> {
         self.pool = build_pool(threads)?;
