@@ -34,6 +34,8 @@ enum Command {
     Merge(cli::merge::Args),
     /// Permeability of a fixed packing by the PFV pore network.
     Permeability(cli::permeability::Args),
+    /// Speed against accuracy: a ladder of fidelities of one scene, charted and concluded.
+    Chart(cli::chart::Args),
 }
 
 /// The start of the message `print!`/`println!` panic with when stdout is gone (std's
@@ -76,6 +78,7 @@ fn main() {
         Some(Command::Plan(a)) => cli::plan::main(a),
         Some(Command::Merge(a)) => cli::merge::main(a),
         Some(Command::Permeability(a)) => cli::permeability::main(a),
+        Some(Command::Chart(a)) => cli::chart::main(a),
     });
     match result {
         Ok(Ok(())) => {}
