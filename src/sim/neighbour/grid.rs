@@ -46,6 +46,14 @@ impl Grid {
     }
 }
 
+/// Whether particle i is a wall particle of a walled world, whose pairs with other wall
+/// particles are never listed (a wall is one rigid body; forces inside it would only enter
+/// the stress, and a backing layer overlaps the coarse particles it is glued to).
+#[inline(always)]
+pub fn wall_particle(w: &World, i: usize) -> bool {
+    w.walls.is_some() && !w.is_grain(i)
+}
+
 /// Is j a neighbour of i (i < j within Ri + Rj + skin, minimum image)?
 #[inline(always)]
 pub fn listed(w: &World, i: usize, j: usize, skin: f64) -> bool {

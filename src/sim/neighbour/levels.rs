@@ -7,14 +7,13 @@
 //! 20:1 size ratio and every fine grain would test all of them.
 //!
 //! Used instead of the single grid when the radii span `LEVEL_RATIO` or more, or when the
-//! cell's walls are built of particles of more than one size (`applies`). Glued wall particles of different sizes are never paired: the fine backing
-//! layer overlaps the coarse wall particles it is glued to (`walls`), and a wall moves as one
-//! body. Each row i lists its partners j > i, sorted, as the single grid does, so the pair
-//! list is the same set in the same order (wall particles of one size, at lattice spacing ≥
-//! their diameter, stay listed as before: a scene without a backing runs bit for bit as with
-//! the single grid).
+//! cell's walls are built of particles of more than one size (`applies`). As in the single
+//! grid, wall particles are never paired with wall particles (`grid::wall_particle`): a wall
+//! moves as one rigid body, its fine backing layer overlaps the coarse particles it is glued
+//! to, and forces inside a wall would only enter the stress. Each row i lists its partners
+//! j > i, sorted, as the single grid does, so the pair list is the same set in the same order.
 
-use crate::sim::neighbour::grid::{listed, Grid};
+use crate::sim::neighbour::grid::{listed, wall_particle, Grid};
 use crate::sim::state::cell::wrap_coord;
 use crate::sim::state::world::{World, GRAIN};
 
@@ -172,6 +171,7 @@ impl LevelGrids {
     pub fn search(&self, w: &World, i: usize, skin: f64, row: &mut Vec<u32>) {
         let p = w.pos[i];
         let wall_i = self.walls && w.kind[i] != GRAIN;
+        debug_assert_eq!(wall_i, wall_particle(w, i));
         for lg in &self.grids {
             let g = &lg.g;
             let range = w.radius[i] + lg.r_max + skin;
@@ -186,10 +186,7 @@ impl LevelGrids {
             let mut visit = |cx: usize, cy: usize, cz: usize| {
                 for &j in lg.members([cx, cy, cz]) {
                     let j = j as usize;
-                    if j > i
-                        && !(wall_i && w.kind[j] != GRAIN && w.radius[j] != w.radius[i])
-                        && listed(w, i, j, skin)
-                    {
+                    if j > i && !(wall_i && w.kind[j] != GRAIN) && listed(w, i, j, skin) {
                         row.push(j as u32);
                     }
                 }

@@ -92,7 +92,7 @@ fn a_resort_keeps_the_pair_set() {
 }
 
 #[test]
-fn wall_particles_of_different_sizes_are_not_paired() {
+fn wall_particles_are_not_paired_with_wall_particles() {
     let mut w = mixture(0.0, 5);
     // Two overlapping sheets of wall particles (coarse and fine) at y = 0.6 and 4.4.
     for (k, y) in [(BOTTOM_WALL, 0.6), (TOP_WALL, 4.4)] {
@@ -118,12 +118,16 @@ fn wall_particles_of_different_sizes_are_not_paired() {
     let mut list = PairList::new(0.15, false);
     list.build(&w);
     let (kind, radius) = (w.kind.clone(), w.radius.clone());
-    let want = brute(&w, 0.15, |i, j| {
-        kind[i] != GRAIN && kind[j] != GRAIN && radius[i] != radius[j]
-    });
+    let want = brute(&w, 0.15, |i, j| kind[i] != GRAIN && kind[j] != GRAIN);
     assert!(want
         .iter()
         .any(|&(i, j)| kind[i as usize] != GRAIN || kind[j as usize] != GRAIN));
+    // Same-size wall neighbours touch (spacing 0.5 < 2 × 0.5 + skin) and are still not listed.
+    assert!(brute(&w, 0.15, |_, _| false)
+        .iter()
+        .any(|&(i, j)| kind[i as usize] != GRAIN
+            && kind[j as usize] != GRAIN
+            && radius[i as usize] == radius[j as usize]));
     let got = pairs(&list);
     let missing: Vec<_> = want.iter().filter(|p| !got.contains(p)).collect();
     let extra: Vec<_> = got.iter().filter(|p| !want.contains(p)).collect();
@@ -179,8 +183,10 @@ fn walls_of_one_particle_size_take_the_plain_cells_with_the_same_pairs() {
     levels.build_levels(&w);
     let from_levels: Vec<(u32, u32)> = levels.i.iter().cloned().zip(levels.j.clone()).collect();
     assert_eq!(pairs(&plain), from_levels);
-    assert_eq!(pairs(&plain), brute(&w, 0.1, |_, _| false));
-    assert!(pairs(&plain)
+    let walls = |i: usize, j: usize| w.kind[i] != GRAIN && w.kind[j] != GRAIN;
+    assert_eq!(pairs(&plain), brute(&w, 0.1, walls));
+    // The touching lattice neighbours of a wall are left out.
+    assert!(brute(&w, 0.1, |_, _| false)
         .iter()
-        .any(|&(i, j)| w.kind[i as usize] != GRAIN && w.kind[j as usize] != GRAIN));
+        .any(|&(i, j)| walls(i as usize, j as usize)));
 }

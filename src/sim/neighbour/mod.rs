@@ -29,7 +29,7 @@ pub mod saved;
 
 use crate::sim::base::vec3::*;
 use crate::sim::contact::EffectiveMass;
-use crate::sim::neighbour::grid::{listed, Grid};
+use crate::sim::neighbour::grid::{listed, wall_particle, Grid};
 use crate::sim::state::cell::wrap_coord;
 use crate::sim::state::world::World;
 use levels::LevelGrids;
@@ -556,6 +556,7 @@ fn search_cells(
     let p = w.pos[i];
     let c = [g.coord(p[0], 0), g.coord(p[1], 1), g.coord(p[2], 2)];
     let mut len = 0u32;
+    let wall_i = wall_particle(w, i);
     for dz in [g.n[2] - 1, 0, 1] {
         let cz = (c[2] + dz) % g.n[2];
         for dy in [-1i64, 0, 1] {
@@ -575,7 +576,7 @@ fn search_cells(
                 let cell = g.index([cx, cy, cz]);
                 for &j in &cell_items[cell_start[cell] as usize..cell_start[cell + 1] as usize] {
                     let j = j as usize;
-                    if j > i && listed(w, i, j, skin) {
+                    if j > i && !(wall_i && !w.is_grain(j)) && listed(w, i, j, skin) {
                         push(row, &mut len, j);
                     }
                 }
@@ -588,8 +589,9 @@ fn search_cells(
 /// All-pairs search for systems too small for a 3×3×3 grid.
 fn search_all(w: &World, i: usize, skin: f64, row: &mut [u32]) -> u32 {
     let mut len = 0u32;
+    let wall_i = wall_particle(w, i);
     for j in i + 1..w.len() {
-        if listed(w, i, j, skin) {
+        if !(wall_i && !w.is_grain(j)) && listed(w, i, j, skin) {
             push(row, &mut len, j);
         }
     }
