@@ -10,9 +10,9 @@
 //! exactly in the plane of a hull face is decided by the power circle of the face, with the
 //! same symbolic perturbation as the 3-D test, so both sides of the face always agree.
 
+use crate::output::{MeshError, Triangulation, NONE};
 use crate::predicates::{coplanar_power_side, orient2d, orient3d, power_side, WPoint};
 use crate::spatial_sort::hilbert_keys;
-use crate::{MeshError, Triangulation, NONE};
 
 /// Largest |coordinate| accepted: the exact predicates multiply up to five coordinate
 /// differences (degree 5 with the lift), which must not overflow a double (~1e308); 1e60 leaves

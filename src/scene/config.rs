@@ -51,7 +51,7 @@ pub struct SceneConfig {
     pub output: Option<OutputConfig>,
     /// Optional: PFV pore-pressure coupling (`scene::pfv`; fixed packings only for now).
     #[serde(default)]
-    pub pfv: Option<super::pfv::PfvConfig>,
+    pub pfv: Option<PfvConfig>,
 }
 
 /// `[output]`: files for a person to look at; none changes the physics or the scene hash.
@@ -331,4 +331,20 @@ pub struct RunConfig {
     pub load_packing: Option<String>,
     /// Strain between checkpoints (issue 8).
     pub checkpoint_strain: Option<f64>,
+}
+
+/// `[pfv]`: the pore-pressure coupling (Chareyre et al. 2012).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PfvConfig {
+    /// Δp between the two faces normal to the flow axis, Pa (inlet at the lower face).
+    pub pressure_drop: Option<f64>,
+    /// The flow axis, "x", "y" or "z" (`--axis` overrides it).
+    pub axis: Option<String>,
+    /// Remesh when the cumulative volumetric strain since the last mesh passes this.
+    pub remesh_volumetric_strain: Option<f64>,
+    /// Remesh when a grain has moved this many mean diameters since the last mesh.
+    pub remesh_displacement: Option<f64>,
+    /// K_f, Pa: a compressible fluid (storage V_f/K_f per pore); incompressible when absent.
+    pub fluid_bulk_modulus: Option<f64>,
 }

@@ -4,27 +4,11 @@
 //! unknown keys denied; and the packing file (CSV, header `x,y,z,r` in any order, SI units,
 //! one sphere a line). Every error names the file and the key or line.
 
-use super::config::FluidConfig;
+use super::config::{FluidConfig, PfvConfig};
 use super::error::SceneError;
 use crate::sim::fluid::pfv::domain::{Axis, BoxDomain};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
-
-/// `[pfv]`: the pore-pressure coupling (Chareyre et al. 2012).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PfvConfig {
-    /// Δp between the two faces normal to the flow axis, Pa (inlet at the lower face).
-    pub pressure_drop: Option<f64>,
-    /// The flow axis, "x", "y" or "z" (`--axis` overrides it).
-    pub axis: Option<String>,
-    /// Remesh when the cumulative volumetric strain since the last mesh passes this.
-    pub remesh_volumetric_strain: Option<f64>,
-    /// Remesh when a grain has moved this many mean diameters since the last mesh.
-    pub remesh_displacement: Option<f64>,
-    /// K_f, Pa: a compressible fluid (storage V_f/K_f per pore); incompressible when absent.
-    pub fluid_bulk_modulus: Option<f64>,
-}
 
 /// `[particles]` of a flow scene.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

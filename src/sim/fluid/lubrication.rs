@@ -24,9 +24,10 @@
 //! lubrication forces, reduced per fixed chunk of rows (deterministic whatever the threads).
 
 use super::lubrication_kernel::film_chunk;
+pub use super::lubrication_kernel::LubricationTotals;
 use crate::sim::base::params::{ElasticModel, NormalLubricationScheme, SimParams};
 use crate::sim::base::vec3::*;
-use crate::sim::contact::lubricated_pair::{LubricatedNormal, LubricationSums};
+use crate::sim::contact::lubricated_pair::LubricatedNormal;
 use crate::sim::contact::lubrication::Lubrication;
 use crate::sim::contact::maxwell::MaxwellNormal;
 use crate::sim::neighbour::saved::{state_codec, SavedPairs};
@@ -39,40 +40,6 @@ use crate::sim::step::loads::ParticleLoads;
 use crate::sim::step::row_chunks::{run_chunks, ChunkTargets, ROW_CHUNK};
 use bincode::Options;
 use rayon::prelude::*;
-
-/// Lubrication sums of one chunk of pairs (and, reduced, of the whole list).
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct LubricationTotals {
-    /// Σ f ⊗ l of the normal and the shear lubrication forces, N·m (compression positive).
-    pub split: LubricationSums,
-    /// Σ k_step n_y² l_y² and Σ k_step |l|² with k_step = ∂f/∂δ over one step of the normal
-    /// element, N·m: what the barostat adds to the contact stiffness, so that its loop gain
-    /// stays below one step when the film stress answers a dilation (see `step_stiffness`).
-    pub stiffness_yy: f64,
-    pub stiffness_iso: f64,
-    /// Pairs inside the cut-off.
-    pub pairs: f64,
-}
-
-impl LubricationTotals {
-    pub fn add(&mut self, o: &LubricationTotals) {
-        self.split.add(&o.split);
-        self.stiffness_yy += o.stiffness_yy;
-        self.stiffness_iso += o.stiffness_iso;
-        self.pairs += o.pairs;
-    }
-
-    /// Σ f ⊗ l of all lubrication forces (normal + shear), N·m.
-    pub fn fl(&self) -> [[f64; 3]; 3] {
-        let mut s = self.split.normal_fl;
-        for a in 0..3 {
-            for b in 0..3 {
-                s[a][b] += self.split.shear_fl[a][b];
-            }
-        }
-        s
-    }
-}
 
 /// A lubricated pair carried across a rebuild, by global ids (lo < hi), oriented with the
 /// lower id as i: the Maxwell force vector, and the last outputs (so that a re-sort outside a

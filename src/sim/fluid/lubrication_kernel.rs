@@ -8,13 +8,12 @@
 //! `loads::ParticleLoads::scatter`) and its sums. Every sum runs in pair order within a chunk
 //! and in chunk order across chunks: the same bits on any number of threads.
 
-use super::lubrication::LubricationTotals;
 use crate::sim::base::lanes::{get3, LANES};
 use crate::sim::base::vec3::*;
 use crate::sim::contact::lubricated_lanes::{
     respond_film_lanes, FilmInput, FilmLanes, FilmResponseLanes,
 };
-use crate::sim::contact::lubricated_pair::LubricatedNormal;
+use crate::sim::contact::lubricated_pair::{LubricatedNormal, LubricationSums};
 use crate::sim::neighbour::PairsMut;
 use crate::sim::state::world::World;
 use crate::sim::step::loads::Reaction;
@@ -211,4 +210,38 @@ pub(crate) fn film_chunk<const MAXWELL: bool>(
     let (groups, sums) = (o.groups, o.sums);
     out.reactions.groups = groups;
     sums
+}
+
+/// Lubrication sums of one chunk of pairs (and, reduced, of the whole list).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LubricationTotals {
+    /// Σ f ⊗ l of the normal and the shear lubrication forces, N·m (compression positive).
+    pub split: LubricationSums,
+    /// Σ k_step n_y² l_y² and Σ k_step |l|² with k_step = ∂f/∂δ over one step of the normal
+    /// element, N·m: what the barostat adds to the contact stiffness, so that its loop gain
+    /// stays below one step when the film stress answers a dilation (see `step_stiffness`).
+    pub stiffness_yy: f64,
+    pub stiffness_iso: f64,
+    /// Pairs inside the cut-off.
+    pub pairs: f64,
+}
+
+impl LubricationTotals {
+    pub fn add(&mut self, o: &LubricationTotals) {
+        self.split.add(&o.split);
+        self.stiffness_yy += o.stiffness_yy;
+        self.stiffness_iso += o.stiffness_iso;
+        self.pairs += o.pairs;
+    }
+
+    /// Σ f ⊗ l of all lubrication forces (normal + shear), N·m.
+    pub fn fl(&self) -> [[f64; 3]; 3] {
+        let mut s = self.split.normal_fl;
+        for a in 0..3 {
+            for b in 0..3 {
+                s[a][b] += self.split.shear_fl[a][b];
+            }
+        }
+        s
+    }
 }
