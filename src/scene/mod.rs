@@ -5,6 +5,8 @@
 //! `SceneError` line naming the file, the key path and the problem, with a did-you-mean
 //! for misspelt keys and values. `sweep` expands a base scene over lists of values.
 
+mod text_file;
+pub use text_file::read_text;
 pub mod bond;
 pub mod checks;
 pub mod cohesion;
@@ -85,23 +87,6 @@ pub fn parse(text: &str, file: &str, base_dir: &Path) -> Result<Scene, SceneErro
         config,
         resolved,
         hash,
-    })
-}
-
-/// Read `path` as text, refusing binary or unreadable files with one line.
-pub fn read_text(path: &Path) -> Result<String, SceneError> {
-    let file = path.display().to_string();
-    let bytes = std::fs::read(path)
-        .map_err(|e| SceneError::new(&file, None, format!("cannot read the file: {e}")))?;
-    String::from_utf8(bytes).map_err(|e| {
-        SceneError::new(
-            &file,
-            None,
-            format!(
-                "not a text file (invalid UTF-8 at byte {})",
-                e.utf8_error().valid_up_to()
-            ),
-        )
     })
 }
 

@@ -117,7 +117,7 @@ pub fn check_pfv(p: &PfvConfig) -> Result<Option<Axis>, String> {
 /// Load the flow scene at `path` and its packing.
 pub fn load(path: &Path) -> Result<FlowScene, SceneError> {
     let file = path.display().to_string();
-    let text = super::read_text(path)?;
+    let text = super::text_file::read_text(path)?;
     let cfg: FlowSceneConfig =
         toml::from_str(&text).map_err(|e| super::diagnose::from_toml_error(&e, &text, &file))?;
     let err = |m: String| SceneError::new(&file, None, m);
