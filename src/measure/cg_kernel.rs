@@ -4,19 +4,21 @@
 //! G(y) = y C(y) + M(y). Bin averages of point and segment (branch-vector) contributions are
 //! differences of C and G, which is why a profile integrates to the particle totals exactly.
 //!
-//! - Gaussian: ψ = exp(−y²/2w²)/(√(2π) w) (w the standard deviation), M = w² ψ. C and G are
-//!   read from a table of the unit Gaussian (`gaussian_table`: cubic Hermite pieces, no `exp`
-//!   per evaluation — a profile snapshot evaluates them at every bin edge of every particle
-//!   and pair).
+//! - Gaussian: ψ = s exp(−y²/2w²)/(√(2π) w) (w the standard deviation), cut at 5 w and
+//!   renormalised (s − 1 = 5.7e-7). C and G are read from a table of the unit kernel
+//!   (`gaussian_table`: cubic Hermite pieces, no `exp` per evaluation — a profile snapshot
+//!   evaluates them at every bin edge of every particle and pair).
 //! - Lucy (1-D): ψ = (5/4c)(1 − 6u² + 8u³ − 3u⁴), u = |y|/c < 1, cutoff c = w (the MercuryDPM
 //!   convention: the width is the cutoff; the standard deviation is 0.309 c).
 
-use super::gaussian_table::{unit_cumulative, unit_cumulative_integral, UNIT_REACH};
+use super::gaussian_table::{
+    unit_cumulative, unit_cumulative_integral, unit_density, unit_moment, UNIT_REACH,
+};
 use serde::{Deserialize, Serialize};
 
-/// Half-width of a Gaussian's support in standard deviations beyond which C is taken as 0 or
-/// 1: the mass left out, erfc(7/√2)/2 ≈ 1.3e-12, is far below the table's accuracy (1e-10),
-/// and the profile conserves the totals exactly whatever the reach (C differences telescope).
+/// Half-width of a Gaussian's support in standard deviations: the kernel is cut there and
+/// renormalised (`gaussian_table::UNIT_REACH`), so C reaches 0 and 1 continuously, and the
+/// profile conserves the totals exactly whatever the reach (C differences telescope).
 pub const GAUSSIAN_REACH_SIGMAS: f64 = UNIT_REACH;
 
 /// A coarse-graining kernel and its width, m.
@@ -27,7 +29,7 @@ pub enum Kernel {
 }
 
 impl Kernel {
-    /// Distance beyond which ψ vanishes (to double precision for the Gaussian), m.
+    /// Distance beyond which ψ vanishes, m.
     pub fn reach(&self) -> f64 {
         match *self {
             Kernel::Gaussian { width } => GAUSSIAN_REACH_SIGMAS * width,
@@ -38,9 +40,7 @@ impl Kernel {
     #[inline]
     pub fn density(&self, y: f64) -> f64 {
         match *self {
-            Kernel::Gaussian { width } => {
-                (-0.5 * (y / width).powi(2)).exp() / ((2.0 * std::f64::consts::PI).sqrt() * width)
-            }
+            Kernel::Gaussian { width } => unit_density(y / width) / width,
             Kernel::Lucy { width } => {
                 let u = y.abs() / width;
                 if u >= 1.0 {
@@ -76,7 +76,7 @@ impl Kernel {
             return 0.0;
         }
         match *self {
-            Kernel::Gaussian { width } => width * width * self.density(y),
+            Kernel::Gaussian { width } => width * unit_moment(y / width),
             Kernel::Lucy { width } => {
                 let q = |s: f64| 0.5 * s * s - 1.5 * s.powi(4) + 1.6 * s.powi(5) - 0.5 * s.powi(6);
                 1.25 * width * (q(1.0) - q(y.abs() / width))

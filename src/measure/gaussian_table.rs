@@ -1,5 +1,6 @@
-//! The unit Gaussian's cumulative Ĉ(u) = ∫_{−∞}^{u} φ and its antiderivative
-//! Ĝ(u) = ∫_{−∞}^{u} Ĉ = u Ĉ(u) + φ(u) (φ the standard normal density), read from a table of
+//! The unit Gaussian truncated at ±`UNIT_REACH` and renormalised, ψ = s φ on |u| < R
+//! (φ the standard normal density, s = 1/(1 − 2Φ(−R))): its cumulative Ĉ(u) = ∫_{−R}^{u} ψ
+//! and the antiderivative Ĝ(u) = ∫_{−R}^{u} Ĉ = u Ĉ(u) + s (φ(u) − φ(R)), read from a table of
 //! cubic Hermite pieces: a profile snapshot evaluates C and G of its kernel at every bin edge
 //! of every particle and contact, and one `exp` per evaluation was half the cost of a
 //! wall-cell run. The nodes hold exact derivatives (Ĉ' = φ, Ĝ' = Ĉ), so the pieces join with
@@ -7,20 +8,42 @@
 //! (Δ = 1/`NODES_PER_SIGMA`): below 1e-10 for Ĉ (max|φ'''| = 0.55) and Ĝ (max|φ''| = 0.40).
 //!
 //! The node values of Ĉ come from Gauss–Legendre quadrature of φ over each interval (no erfc
-//! fit), for u ≤ 0 from −`UNIT_REACH`, normalised so that Ĉ(0) = 1/2 exactly, and mirrored
-//! (Ĉ(u) = 1 − Ĉ(−u)). Beyond ±`UNIT_REACH` Ĉ is 0 or 1 and Ĝ is 0 or u.
+//! fit), for u ≤ 0 from −`UNIT_REACH`, normalised so that Ĉ(0) = 1/2 exactly (which is the
+//! renormalisation s), and mirrored (Ĉ(u) = 1 − Ĉ(−u)). Beyond ±`UNIT_REACH` Ĉ is 0 or 1 and
+//! Ĝ is 0 or u, continuously.
 
 use std::sync::OnceLock;
 
-/// Half-width of the table, in standard deviations (the mass beyond, erfc(7/√2)/2 ≈ 1.3e-12,
-/// is counted as none).
-pub const UNIT_REACH: f64 = 7.0;
+/// Half-width of the kernel's support, in standard deviations: the Gaussian is cut there and
+/// renormalised. The mass cut, 2Φ(−5) = 5.7e-7, changes a bin average by at most that
+/// fraction — far below any profile's error bar — and the support of 5σ instead of 7σ saves
+/// two sevenths of the evaluations of a snapshot (with the default σ = 1 d, a grain's kernel
+/// spans 10 d, most of a wall cell's gap).
+pub const UNIT_REACH: f64 = 5.0;
 /// Table nodes per standard deviation.
 pub const NODES_PER_SIGMA: usize = 64;
 
 /// (Ĉ, φ, Ĝ) at the nodes u_k = −UNIT_REACH + k/NODES_PER_SIGMA.
 struct Table {
     nodes: Vec<[f64; 3]>,
+    /// The renormalisation s = 1/(1 − 2Φ(−R)).
+    scale: f64,
+}
+
+/// ψ(u) = s φ(u) for |u| < `UNIT_REACH`, else 0: the density whose cumulative the table holds.
+pub fn unit_density(u: f64) -> f64 {
+    if u.abs() >= UNIT_REACH {
+        return 0.0;
+    }
+    phi(u) * table().scale
+}
+
+/// M̂(u) = ∫_{|u|}^{R} t ψ(t) dt = s (φ(u) − φ(R)) for |u| < `UNIT_REACH`, else 0.
+pub fn unit_moment(u: f64) -> f64 {
+    if u.abs() >= UNIT_REACH {
+        return 0.0;
+    }
+    (phi(u) - phi(UNIT_REACH)) * table().scale
 }
 
 /// The standard normal density.
@@ -66,12 +89,14 @@ fn table() -> &'static Table {
         for k in 0..=half {
             let ck = c[k] * scale;
             let pk = phi(u(k)) * scale;
-            nodes[k] = [ck, pk, u(k) * ck + pk];
-            // The mirror node: Ĉ(−u) = 1 − Ĉ(u), φ even, Ĝ(−u) = −u Ĉ(−u) + φ(u).
+            // The moment term s (φ(u) − φ(R)): Ĝ(−R) = 0 and Ĝ(R) = R exactly.
+            let mk = (phi(u(k)) - phi(UNIT_REACH)) * scale;
+            nodes[k] = [ck, pk, u(k) * ck + mk];
+            // The mirror node: Ĉ(−u) = 1 − Ĉ(u), ψ even, Ĝ(−u) = −u Ĉ(−u) + s (φ(u) − φ(R)).
             let (cm, um) = (1.0 - ck, -u(k));
-            nodes[2 * half - k] = [cm, pk, um * cm + pk];
+            nodes[2 * half - k] = [cm, pk, um * cm + mk];
         }
-        Table { nodes }
+        Table { nodes, scale }
     })
 }
 
@@ -140,22 +165,40 @@ mod tests {
         0.5 + sum / std::f64::consts::PI.sqrt()
     }
 
+    /// Φ(−5) = erfc(5/√2)/2 (Abramowitz & Stegun table 26.1; 2.866515718791939e-7).
+    const NORMAL_TAIL_AT_5: f64 = 2.866_515_718_791_939e-7;
+
     #[test]
-    fn the_table_matches_the_erf_series_to_1e_10() {
-        for s in 0..6001 {
-            let u = -3.0 + s as f64 * 1e-3 + 1.7e-5;
-            let (a, b) = (unit_cumulative(u), series_cumulative(u));
+    fn the_table_matches_the_erf_series_of_the_cut_gaussian_to_1e_10() {
+        assert_eq!(UNIT_REACH, 5.0, "NORMAL_TAIL_AT_5 is the tail at the reach");
+        let s = 1.0 / (1.0 - 2.0 * NORMAL_TAIL_AT_5);
+        assert!((table().scale - s).abs() < 1e-13, "s = {}", table().scale);
+        for k in 0..6001 {
+            let u = -3.0 + k as f64 * 1e-3 + 1.7e-5;
+            // The cut, renormalised Gaussian: Ĉ = s (Φ(u) − Φ(−R)), Ĝ = u Ĉ + s (φ(u) − φ(R)).
+            let b = s * (series_cumulative(u) - NORMAL_TAIL_AT_5);
+            let a = unit_cumulative(u);
             assert!((a - b).abs() < 1e-10, "C({u}) = {a} vs {b}");
-            let g = u * b + phi(u);
+            let g = u * b + s * (phi(u) - phi(UNIT_REACH));
             let gt = unit_cumulative_integral(u);
             assert!((gt - g).abs() < 1e-10, "G({u}) = {gt} vs {g}");
+            assert!((unit_moment(u) - s * (phi(u) - phi(UNIT_REACH))).abs() < 1e-15);
+        }
+        // Within 5.7e-7 of the uncut Gaussian: far below any profile's error bar.
+        for k in 0..=600 {
+            let u = -3.0 + k as f64 * 1e-2;
+            assert!(
+                (unit_cumulative(u) - series_cumulative(u)).abs() < 6e-7,
+                "C({u})"
+            );
         }
     }
 
     #[test]
     fn symmetric_monotone_and_continuous_at_the_reach() {
         let mut last = 0.0;
-        for s in 0..=140_000 {
+        let steps = (2.0 * UNIT_REACH * 1e4) as usize;
+        for s in 0..=steps {
             let u = -UNIT_REACH + s as f64 * 1e-4;
             let c = unit_cumulative(u);
             assert!(c >= last - 1e-15, "Ĉ falls at {u}");

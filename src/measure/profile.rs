@@ -73,45 +73,77 @@ fn images(grid: &ProfileGrid, reach: f64, y0: f64, mut f: impl FnMut(f64)) {
     }
 }
 
-/// Add `amount` × (bin average of ψ(y − y0)) to `out` via the C differences at the bin edges.
-fn spread_point(k: &Kernel, grid: &ProfileGrid, y0: f64, mut add: impl FnMut(usize, f64)) {
+/// Per-bin sums of the particles in one flat row per bin: mass, solid volume, momentum (3),
+/// m v ⊗ v (9) — one vectorisable multiply-add of the particle's row per bin.
+const POINT_FIELDS: usize = 14;
+/// Per-bin sums of the pairs: f ⊗ l (9).
+const PAIR_FIELDS: usize = 9;
+
+/// The bins [first, last) a kernel centred at `yc` with half-support `reach` can touch.
+#[inline]
+fn touched(grid: &ProfileGrid, yc: f64, reach: f64) -> (usize, usize) {
     let h = grid.width();
+    let first = ((yc - reach - grid.lo) / h).floor().max(0.0) as usize;
+    let last = (((yc + reach - grid.lo) / h).ceil().max(0.0) as usize).min(grid.bins);
+    (first, last.max(first))
+}
+
+/// Add `q` × (bin average of ψ(y − y0)) to each bin's row via the C differences at the bin
+/// edges.
+fn spread_point<const F: usize>(
+    k: &Kernel,
+    grid: &ProfileGrid,
+    y0: f64,
+    q: &[f64; F],
+    rows: &mut [[f64; F]],
+) {
+    let h = grid.width();
+    let inv_h = 1.0 / h;
     images(grid, k.reach(), y0, |yc| {
-        let first = (((yc - k.reach() - grid.lo) / h).floor().max(0.0)) as usize;
-        let last = ((((yc + k.reach() - grid.lo) / h).ceil()) as usize).min(grid.bins);
+        let (first, last) = touched(grid, yc, k.reach());
         let mut c0 = k.cumulative(grid.lo + first as f64 * h - yc);
-        for b in first..last {
+        for (b, row) in (first..last).zip(rows[first..last].iter_mut()) {
             let c1 = k.cumulative(grid.lo + (b + 1) as f64 * h - yc);
-            add(b, (c1 - c0) / h);
+            let wgt = (c1 - c0) * inv_h;
+            for (r, v) in row.iter_mut().zip(q) {
+                *r += wgt * v;
+            }
             c0 = c1;
         }
     });
 }
 
-/// Bin averages of ∫_0^1 ψ(y − y_j − s l_y) ds (a unit segment from y_j to y_j + l_y):
-/// F(y) = [G(y − y_j) − G(y − y_j − l_y)]/l_y, averaged as F differences over each bin.
-fn spread_segment(
+/// Add `q` × (bin averages of ∫_0^1 ψ(y − y_j − s l_y) ds) to each bin's row (a unit segment
+/// from y_j to y_j + l_y): F(y) = [G(y − y_j) − G(y − y_j − l_y)]/l_y, averaged as F
+/// differences over each bin.
+fn spread_segment<const F: usize>(
     k: &Kernel,
     grid: &ProfileGrid,
     yj: f64,
     ly: f64,
-    mut add: impl FnMut(usize, f64),
+    q: &[f64; F],
+    rows: &mut [[f64; F]],
 ) {
     if ly.abs() < FLAT_SEGMENT_RATIO * k.reach() {
-        return spread_point(k, grid, yj + 0.5 * ly, add);
+        return spread_point(k, grid, yj + 0.5 * ly, q, rows);
     }
     let h = grid.width();
+    let inv_h = 1.0 / h;
     let (ymin, ymax) = (yj.min(yj + ly), yj.max(yj + ly));
     let f =
         |y: f64, y0: f64| (k.cumulative_integral(y - y0) - k.cumulative_integral(y - y0 - ly)) / ly;
     images(grid, k.reach() + (ymax - ymin), yj, |y0| {
         let (a, b) = (ymin - yj + y0, ymax - yj + y0);
-        let first = (((a - k.reach() - grid.lo) / h).floor().max(0.0)) as usize;
-        let last = ((((b + k.reach() - grid.lo) / h).ceil()) as usize).min(grid.bins);
+        let (first, _) = touched(grid, a, k.reach());
+        let (_, last) = touched(grid, b, k.reach());
+        let last = last.max(first);
         let mut f0 = f(grid.lo + first as f64 * h, y0);
-        for bin in first..last {
+        for (bin, row) in (first..last).zip(rows[first..last].iter_mut()) {
             let f1 = f(grid.lo + (bin + 1) as f64 * h, y0);
-            add(bin, (f1 - f0) / h);
+            let wgt = (f1 - f0) * inv_h;
+            for (r, v) in row.iter_mut().zip(q) {
+                *r += wgt * v;
+            }
             f0 = f1;
         }
     });
@@ -134,45 +166,56 @@ impl Profile {
 
     /// The profile of one snapshot: particles of `w`, the forces of `list`'s pairs.
     pub fn snapshot(k: &Kernel, grid: ProfileGrid, w: &World, list: &PairList) -> Profile {
-        let mut p = Profile::empty(grid, w.shear_rate);
-        let area = w.cell.l[0] * w.cell.l[2];
+        let inv_area = 1.0 / (w.cell.l[0] * w.cell.l[2]);
+        let mut points = vec![[0.0; POINT_FIELDS]; grid.bins];
         for i in 0..w.len() {
             // Wall particles carry no mass or volume of the material (their contacts count).
             if !w.is_grain(i) {
                 continue;
             }
-            let m = 1.0 / w.inv_mass[i];
-            let vol = 4.0 / 3.0 * std::f64::consts::PI * w.radius[i].powi(3);
+            let m = inv_area / w.inv_mass[i];
+            let vol = inv_area * 4.0 / 3.0 * std::f64::consts::PI * w.radius[i].powi(3);
             let v = w.vel[i];
-            spread_point(k, &grid, w.pos[i][1], |b, psi| {
-                let wgt = psi / area;
-                p.mass[b] += m * wgt;
-                p.solid[b] += vol * wgt;
-                for a in 0..3 {
-                    p.momentum[b][a] += m * v[a] * wgt;
-                    for c in 0..3 {
-                        p.mvv[b][a][c] += m * v[a] * v[c] * wgt;
-                    }
+            let mut q = [0.0; POINT_FIELDS];
+            q[0] = m;
+            q[1] = vol;
+            for a in 0..3 {
+                q[2 + a] = m * v[a];
+                for c in 0..3 {
+                    q[5 + 3 * a + c] = m * v[a] * v[c];
                 }
-            });
+            }
+            spread_point(k, &grid, w.pos[i][1], &q, &mut points);
         }
-        for (q, &f) in list.force.iter().enumerate() {
+        let mut pairs = vec![[0.0; PAIR_FIELDS]; grid.bins];
+        for (p, &f) in list.force.iter().enumerate() {
             if f == [0.0; 3] {
                 continue;
             }
-            let (i, j) = (list.i[q] as usize, list.j[q] as usize);
+            let (i, j) = (list.i[p] as usize, list.j[p] as usize);
             if !w.is_grain(i) && !w.is_grain(j) {
                 continue;
             }
             let l = w.cell.min_image(sub(w.pos[i], w.pos[j]));
-            spread_segment(k, &grid, w.pos[j][1], l[1], |b, psi| {
-                let wgt = psi / area;
-                for a in 0..3 {
-                    for c in 0..3 {
-                        p.contact[b][a][c] += f[a] * l[c] * wgt;
-                    }
+            let mut q = [0.0; PAIR_FIELDS];
+            for a in 0..3 {
+                for c in 0..3 {
+                    q[3 * a + c] = inv_area * f[a] * l[c];
                 }
-            });
+            }
+            spread_segment(k, &grid, w.pos[j][1], l[1], &q, &mut pairs);
+        }
+        let mut p = Profile::empty(grid, w.shear_rate);
+        for (b, (pt, pr)) in points.iter().zip(&pairs).enumerate() {
+            p.mass[b] = pt[0];
+            p.solid[b] = pt[1];
+            for a in 0..3 {
+                p.momentum[b][a] = pt[2 + a];
+                for c in 0..3 {
+                    p.mvv[b][a][c] = pt[5 + 3 * a + c];
+                    p.contact[b][a][c] = pr[3 * a + c];
+                }
+            }
         }
         p.samples = 1;
         p

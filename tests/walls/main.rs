@@ -10,6 +10,7 @@ mod wall_backing;
 mod wall_energy_bound;
 mod wall_fixed_gap_lubricant;
 mod wall_packing;
+mod wall_pair_list;
 mod wall_profile_interval;
 mod wall_shear;
 mod wall_shear_lubricant;

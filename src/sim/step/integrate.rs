@@ -21,7 +21,7 @@
 
 use crate::sim::base::vec3::*;
 use crate::sim::neighbour::PairList;
-use crate::sim::state::world::{World, GRAIN, TOP_WALL};
+use crate::sim::state::world::{WallMotion, World, GRAIN, TOP_WALL};
 use crate::sim::step::loads::ParticleLoads;
 use rayon::prelude::*;
 
@@ -42,7 +42,9 @@ pub struct KineticSums {
     pub v2: f64,
     /// Σ ½ I ω², J.
     pub rot_energy: f64,
-    /// Largest |Σ v' Δt|² since the last list build, m².
+    /// Largest |Σ (v' Δt − affine step)|² since the last list build, m²: the displacement
+    /// beyond the streaming profile (periodic cells) or beyond the walls' linear profile
+    /// (`wall_affine_rate`), which is what can bring an unlisted pair into range.
     pub max_disp2: f64,
     /// First particle (local index) with a non-finite or runaway state, or usize::MAX.
     pub bad: usize,
@@ -117,6 +119,26 @@ fn symmetrise(s: &mut KineticSums) {
     }
 }
 
+/// Horizontal shear rate of the linear profile between the walls, (U_x, 0, U_z)/gap, 1/s.
+///
+/// The top wall moves rigidly at U while the bottom wall is at rest, so the raw displacement of
+/// the top wall's particles reaches the Verlet skin within a few tens of steps although no
+/// pair near either wall changes. The skin check therefore measures every particle's
+/// displacement beyond the affine field a(y) = (y − y_bottom) · rate · Δt — zero for the wall
+/// particles on their planes, the fluctuation for the grains — and the pipeline adds the
+/// relative affine motion of two particles within reach, |rate| Δt · reach, as it does for
+/// the periodic cell's streaming (only x and z: the y parts of the displacements are the
+/// particles' own).
+#[inline]
+pub fn wall_affine_rate(m: &WallMotion) -> V3 {
+    let gap = m.top_y - m.bottom_y;
+    if gap > 0.0 {
+        [m.top_velocity[0] / gap, 0.0, m.top_velocity[2] / gap]
+    } else {
+        [0.0; 3]
+    }
+}
+
 /// Acceleration of the peculiar velocity: F/m − γ̇ v'_y ex.
 #[inline(always)]
 fn accel(f: V3, inv_m: f64, v: V3, shear: f64) -> V3 {
@@ -158,6 +180,11 @@ fn advance_with<const WALLS: bool>(
     let chunks = n.div_ceil(PARTICLE_CHUNK);
     partial.resize(chunks, KineticSums::empty());
     let shear = w.shear_rate;
+    let (wall_rate, y_ref) = if WALLS {
+        (wall_affine_rate(&motion), motion.bottom_y)
+    } else {
+        ([0.0; 3], 0.0)
+    };
     let cell = w.cell.clone();
     let (radius, inv_mass, inv_inertia) = (&w.radius[..], &w.inv_mass[..], &w.inv_inertia[..]);
     let (force, torque) = (&loads.force[..], &loads.torque[..]);
@@ -178,6 +205,7 @@ fn advance_with<const WALLS: bool>(
             // Local copies of the step's constants (kept in registers, not re-read through the
             // closure's captures after every store).
             let (cell, shear, h, dt, motion) = (cell.clone(), shear, h, dt, motion);
+            let (wall_rate, y_ref) = (wall_rate, y_ref);
             // The chunk's rows of every per-particle array, all of one length: the loop below
             // then indexes without bounds checks.
             let first = c * PARTICLE_CHUNK;
@@ -207,10 +235,12 @@ fn advance_with<const WALLS: bool>(
                     vel_pred[k] = v;
                     omega[k] = [0.0; 3];
                     let step = scale(v, dt);
+                    let y_mid = pos[k][1] + 0.5 * step[1];
                     let mut p = add(pos[k], step);
                     cell.wrap(&mut p);
                     pos[k] = p;
-                    disp[k] = add(disp[k], step);
+                    let affine = scale(wall_rate, (y_mid - y_ref) * dt);
+                    disp[k] = add(disp[k], sub(step, affine));
                     s.max_disp2 = s.max_disp2.max(norm2(disp[k]));
                     continue;
                 }
@@ -239,7 +269,12 @@ fn advance_with<const WALLS: bool>(
                 p[0] += shear * (p0[1] + 0.5 * step[1]) * dt;
                 cell.wrap(&mut p);
                 pos[k] = p;
-                let moved = add(disp[k], step);
+                let beyond = if WALLS {
+                    sub(step, scale(wall_rate, (p0[1] + 0.5 * step[1] - y_ref) * dt))
+                } else {
+                    step
+                };
+                let moved = add(disp[k], beyond);
                 disp[k] = moved;
                 s.max_disp2 = s.max_disp2.max(norm2(moved));
                 // A runaway step, or a non-finite one (NaN fails every comparison, ∞ this

@@ -16,7 +16,7 @@ use crate::sim::state::world::World;
 use crate::sim::step::body_force::BodyForce;
 use crate::sim::step::coupling::{Coupling, CouplingStress, LoadsMut};
 use crate::sim::step::forces::{ContactForces, ContactSums};
-use crate::sim::step::integrate::{advance, kinetic_now, KineticSums};
+use crate::sim::step::integrate::{advance, kinetic_now, wall_affine_rate, KineticSums};
 use crate::sim::step::loads::ParticleLoads;
 use rayon::prelude::*;
 use std::time::Instant;
@@ -322,6 +322,9 @@ impl Pipeline {
         let t1 = Instant::now();
         w.cell.advance_offset(w.shear_rate, dt);
         self.strain_since += w.shear_rate.abs() * dt;
+        if let Some(m) = &w.walls {
+            self.strain_since += norm2(wall_affine_rate(m)).sqrt() * dt;
+        }
         let rates = self.control_rates(control, w, dt);
         if rates != [0.0; 3] {
             apply_strain(w, rates, dt);
