@@ -18,6 +18,7 @@ pub mod plan;
 pub mod plan_flow;
 pub mod progress;
 pub mod run;
+pub mod run_bed;
 pub mod run_files;
 pub mod run_snapshots;
 pub mod run_walls;

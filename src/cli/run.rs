@@ -12,7 +12,7 @@
 //! bars on a terminal, plain lines otherwise.
 
 use super::progress::{Progress, StrainBar};
-use super::run_files::{provenance, put, write_atomic, GIT_COMMIT};
+use super::run_files::{provenance, put, write_atomic};
 use super::run_snapshots;
 use super::run_walls::{WallRecord, WallSink};
 use super::CliError;
@@ -134,17 +134,12 @@ fn summary(scene: &Scene, r: &Rheology, run: &RunFigures, q: &Verdict) -> Value 
         "particle_steps_per_s": run.particles as f64 * run.steps as f64 / run.wall_s,
         "timestep": run.timestep,
         "collision_time": run.collision_time,
-        "seed": p.run.seed,
-        "threads": p.run.threads,
-        "scene_hash": scene.hash,
-        "scene_file": scene.file,
-        "version": env!("CARGO_PKG_VERSION"),
-        "git_commit": GIT_COMMIT,
         "warnings": r.warnings,
     });
     if let Value::Object(o) = rest {
         m.extend(o);
     }
+    m.extend(super::run_files::provenance_fields(scene));
     Value::Object(m)
 }
 
@@ -441,6 +436,15 @@ pub fn run_scene(
     progress: &Progress,
     resume: bool,
 ) -> Result<Value, CliError> {
+    if super::run_bed::is_bed(scene) {
+        if resume {
+            return Err(CliError::bad(format!(
+                "{}: --resume: a bed run writes no checkpoint to resume from",
+                scene.file
+            )));
+        }
+        return super::run_bed::run_bed(scene, out, progress);
+    }
     std::fs::create_dir_all(out)
         .map_err(|e| CliError::failed(format!("cannot create {}: {e}", out.display())))?;
     let p = scene.params();
@@ -593,6 +597,19 @@ pub fn main(args: &Args) -> Result<(), CliError> {
     print_warnings(&scene, &progress);
     let s = run_scene(&scene, &args.out, &progress, args.resume)?;
     let f = |k: &str| s.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    if super::run_bed::is_bed(&scene) {
+        println!(
+            "bed weight per area {:.4e} Pa, U_mf = {:.4} m/s, phi_mf = {:.4}, plateau {:.4e} ± {:.1e} Pa; {:.3e} particle-steps/s; wrote {}",
+            f("bed_weight_per_area"),
+            f("U_mf"),
+            f("phi_mf"),
+            f("pressure_drop_plateau"),
+            f("pressure_drop_plateau_err"),
+            f("particle_steps_per_s"),
+            args.out.join("summary.json").display()
+        );
+        return Ok(());
+    }
     println!(
         "mu = {:.4} ± {:.4}, I = {:.4e} ± {:.1e}, phi = {:.4} ± {:.4}, P = {:.4e} Pa; {:.3e} particle-steps/s; wrote {}",
         f("mu"),

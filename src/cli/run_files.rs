@@ -33,3 +33,21 @@ pub fn provenance(scene: &Scene) -> String {
         scene.file
     )
 }
+
+/// The provenance keys of a run's summary.json: seed, threads, scene hash and file, crate
+/// version, git commit.
+pub fn provenance_fields(scene: &Scene) -> Map<String, Value> {
+    let p = scene.params();
+    let v = json!({
+        "seed": p.run.seed,
+        "threads": p.run.threads,
+        "scene_hash": scene.hash,
+        "scene_file": scene.file,
+        "version": env!("CARGO_PKG_VERSION"),
+        "git_commit": GIT_COMMIT,
+    });
+    match v {
+        Value::Object(m) => m,
+        _ => Map::new(),
+    }
+}

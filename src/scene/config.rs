@@ -1,7 +1,7 @@
 //! The scene file as written: serde structs mirroring the TOML sections one to one
 //! (`[particles]`, `[contact]`, `[cell]`, `[control]`, `[run]`, `[measure]`, `[fluid]`,
 //! `[lubrication]`, `[cohesion]`, `[gravity]`, `[profiles]`, `[[species]]`, `[[pair]]`,
-//! `[mixture]`, `[output]`), unknown keys denied.
+//! `[mixture]`, `[output]`, `[column]`), unknown keys denied.
 //! Nothing is checked or resolved here beyond the types; `validate` turns a `SceneConfig`
 //! into the engine's plain `SimParams`.
 
@@ -19,7 +19,9 @@ pub struct SceneConfig {
     /// Optional: the only kind today is the periodic shear cell, a cube by default.
     #[serde(default)]
     pub cell: CellConfig,
-    pub control: ControlConfig,
+    /// Required except for a bed (which has no imposed shear): see `SceneConfig::control`.
+    #[serde(default)]
+    pub control: Option<ControlConfig>,
     pub run: RunConfig,
     /// Optional: how the run is measured.
     #[serde(default)]
@@ -52,6 +54,43 @@ pub struct SceneConfig {
     /// Optional: PFV pore-pressure coupling (`scene::pfv`; fixed packings only for now).
     #[serde(default)]
     pub pfv: Option<PfvConfig>,
+    /// Optional: the 1-D fluid column of a bed (`scene::bed`).
+    #[serde(default)]
+    pub column: Option<ColumnConfig>,
+}
+
+/// The `[control]` of a scene without one: every key absent.
+static NO_CONTROL: ControlConfig = ControlConfig {
+    shear_rate: None,
+    inertial_number: None,
+    viscous_number: None,
+    pressure: None,
+    solid_fraction: None,
+    pressure_gain: None,
+    wall_velocity: None,
+    wall_force: None,
+};
+
+impl SceneConfig {
+    /// `[control]` as written, every key absent when the section is (a bed has none; the
+    /// shear cells refuse its absence in `validate`).
+    pub fn control(&self) -> &ControlConfig {
+        self.control.as_ref().unwrap_or(&NO_CONTROL)
+    }
+}
+
+/// `[column]`: the bed's 1-D fluid column (issue 20).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColumnConfig {
+    /// Height of one column cell, in mean diameters (default 2, seed 001's grid).
+    pub cell_size: Option<f64>,
+    /// Superficial velocity at the base at the start of the run, m/s (default 0).
+    pub superficial_velocity: Option<f64>,
+    /// Ramp of the superficial velocity, m/s² (default none).
+    pub superficial_velocity_rate: Option<f64>,
+    /// Where the ramp stops, m/s (required with a ramp).
+    pub superficial_velocity_max: Option<f64>,
 }
 
 /// `[output]`: files for a person to look at; none changes the physics or the scene hash.
@@ -62,12 +101,16 @@ pub struct OutputConfig {
     pub snapshot_strain: Option<f64>,
 }
 
-/// `[gravity]`.
+/// `[gravity]`: either the vector, or a slope angle (and optionally the magnitude).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GravityConfig {
-    /// Acceleration g, m/s² (e.g. [0, −9.81, 0]).
-    pub vector: [f64; 3],
+    /// Acceleration g, m/s² (e.g. [0, −9.81, 0]; a slope θ: [g sin θ, −g cos θ, 0]).
+    pub vector: Option<[f64; 3]>,
+    /// Slope angle θ of the base, degrees: g = |g| [sin θ, −cos θ, 0] (flow down x).
+    pub slope_degrees: Option<f64>,
+    /// |g| with `slope_degrees`, m/s² (default 9.81).
+    pub magnitude: Option<f64>,
 }
 
 /// `profiles.kernel`.
@@ -101,21 +144,46 @@ pub struct ProfilesConfig {
 pub struct FluidConfig {
     /// η_f, Pa·s.
     pub viscosity: f64,
-    /// ρ_f, kg/m³.
-    pub density: f64,
-    /// One-body drag on each sphere relative to the affine flow (default "none").
-    #[serde(default)]
-    pub drag: FluidDragName,
+    /// ρ_f, kg/m³ (a bed may give a gas instead: `molar_mass`, `temperature`, `pressure`).
+    pub density: Option<f64>,
+    /// Bed only, an ideal gas: molar mass, kg/mol.
+    pub molar_mass: Option<f64>,
+    /// Bed only, an ideal gas: temperature, K.
+    pub temperature: Option<f64>,
+    /// Bed only, an ideal gas: pressure at the top of the column, Pa.
+    pub pressure: Option<f64>,
+    /// Shear cells: one-body drag on each sphere relative to the affine flow (default
+    /// "none"); a bed: the column's drag law (default "gidaspow").
+    pub drag: Option<FluidDragName>,
 }
 
-/// `fluid.drag`: "none" (default; only the pair lubrication acts) or "stokes" (Stokes'
-/// force −3π η_f d (v − γ̇ y e_x) and torque −π η_f d³ (ω + γ̇/2 e_z) on every sphere).
+/// `fluid.drag`. Shear cells: "none" (default; only the pair lubrication acts) or "stokes"
+/// (Stokes' force −3π η_f d (v − γ̇ y e_x) and torque −π η_f d³ (ω + γ̇/2 e_z) on every
+/// sphere). A bed's column: "gidaspow", "gidaspow-blend", "di-felice", "beetstra" or "stokes".
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum FluidDragName {
     #[default]
     None,
     Stokes,
+    Gidaspow,
+    GidaspowBlend,
+    DiFelice,
+    Beetstra,
+}
+
+impl FluidDragName {
+    /// The spelling used in scene files.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            FluidDragName::None => "none",
+            FluidDragName::Stokes => "stokes",
+            FluidDragName::Gidaspow => "gidaspow",
+            FluidDragName::GidaspowBlend => "gidaspow-blend",
+            FluidDragName::DiFelice => "di-felice",
+            FluidDragName::Beetstra => "beetstra",
+        }
+    }
 }
 
 /// `lubrication.tangential`.
@@ -231,6 +299,7 @@ pub enum CellKindName {
     #[default]
     PeriodicShear,
     WallShear,
+    Bed,
 }
 
 /// `[cell]`.
@@ -250,8 +319,10 @@ pub struct CellConfig {
     /// wall-shear: diameter of a fine backing layer of glued particles behind the wall
     /// particles, m, that grains passing the wall lattice cannot cross (default none).
     pub backing_diameter: Option<f64>,
-    /// wall-shear: edges Lx, Lz in mean diameters (default [10, 10]).
+    /// wall-shear and bed: edges Lx, Lz in mean diameters (default [10, 10]).
     pub size_xz: Option<[f64; 2]>,
+    /// bed: diameter of the fixed base grains, m (default the mean diameter).
+    pub base_particle_diameter: Option<f64>,
 }
 
 /// `[control]`: one of shear_rate / inertial_number / viscous_number, one of pressure /
@@ -318,8 +389,12 @@ impl<'de> Deserialize<'de> for SteadyStrain {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunConfig {
-    /// Total shear strain.
-    pub strain: f64,
+    /// Total shear strain (required by the shear cells; a bed has none).
+    pub strain: Option<f64>,
+    /// bed: physical time of the run after raining, s.
+    pub time: Option<f64>,
+    /// bed: time between two samples, s (default `scene::bed::DEFAULT_SAMPLE_TIME`).
+    pub sample_time: Option<f64>,
     #[serde(default)]
     pub steady_strain: SteadyStrain,
     pub timestep_fraction: Option<f64>,

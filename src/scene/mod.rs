@@ -7,12 +7,14 @@
 
 mod text_file;
 pub use text_file::read_text;
+pub mod bed;
 pub mod bond;
 pub mod checks;
 pub mod cohesion;
 pub mod config;
 pub mod diagnose;
 pub mod error;
+pub mod gravity;
 pub mod hash;
 pub mod knobs;
 pub mod materials;

@@ -144,7 +144,11 @@ pub fn load(path: &Path) -> Result<FlowScene, SceneError> {
         }
     }
     positive(cfg.fluid.viscosity, "fluid.viscosity").map_err(err)?;
-    positive(cfg.fluid.density, "fluid.density").map_err(err)?;
+    let fluid_density = cfg
+        .fluid
+        .density
+        .ok_or_else(|| err("fluid.density is required".into()))?;
+    positive(fluid_density, "fluid.density").map_err(err)?;
     let axis = check_pfv(&cfg.pfv).map_err(err)?;
     let domain = BoxDomain { lo, hi };
     let base = path.parent().unwrap_or_else(|| Path::new("."));
@@ -155,7 +159,7 @@ pub fn load(path: &Path) -> Result<FlowScene, SceneError> {
         file,
         domain,
         viscosity: cfg.fluid.viscosity,
-        fluid_density: cfg.fluid.density,
+        fluid_density,
         fluid_bulk_modulus: cfg.pfv.fluid_bulk_modulus,
         pressure_drop: cfg.pfv.pressure_drop,
         axis,

@@ -28,13 +28,34 @@ pub struct FluidParams {
     pub stokes_drag: bool,
 }
 
-/// `[fluid]` → `FluidParams`.
+/// `[fluid]` of a shear cell → `FluidParams` (a bed's `[fluid]` is `scene::bed`'s).
 pub fn fluid(cfg: Option<&FluidConfig>) -> Result<Option<FluidParams>, String> {
     let Some(f) = cfg else { return Ok(None) };
+    let gas = [
+        ("fluid.molar_mass", f.molar_mass),
+        ("fluid.temperature", f.temperature),
+        ("fluid.pressure", f.pressure),
+    ];
+    if let Some((k, _)) = gas.iter().find(|(_, v)| v.is_some()) {
+        return Err(format!(
+            "{k} applies only to cell.kind = \"bed\" (a gas in the bed's fluid column)"
+        ));
+    }
+    let drag = f.drag.unwrap_or_default();
+    if !matches!(drag, FluidDragName::None | FluidDragName::Stokes) {
+        return Err(format!(
+            "fluid.drag = \"{}\" applies only to cell.kind = \"bed\" (a shear cell takes \"none\" or \"stokes\")",
+            drag.as_str()
+        ));
+    }
     Ok(Some(FluidParams {
         viscosity: check("fluid.viscosity", f.viscosity, Range::POSITIVE)?,
-        density: check("fluid.density", f.density, Range::POSITIVE)?,
-        stokes_drag: f.drag == FluidDragName::Stokes,
+        density: check(
+            "fluid.density",
+            f.density.ok_or("fluid.density is required")?,
+            Range::POSITIVE,
+        )?,
+        stokes_drag: drag == FluidDragName::Stokes,
     }))
 }
 
@@ -206,8 +227,11 @@ mod tests {
         );
         let bad = FluidConfig {
             viscosity: -1.0,
-            density: 1000.0,
-            drag: FluidDragName::None,
+            density: Some(1000.0),
+            molar_mass: None,
+            temperature: None,
+            pressure: None,
+            drag: None,
         };
         assert!(fluid(Some(&bad))
             .unwrap_err()

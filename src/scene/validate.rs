@@ -105,7 +105,7 @@ fn one_of(a: (&str, Option<f64>), b: (&str, Option<f64>)) -> Result<OneOf, Strin
     }
 }
 
-fn particles(cfg: &SceneConfig) -> Result<ParticleParams, String> {
+pub(super) fn particles(cfg: &SceneConfig) -> Result<ParticleParams, String> {
     let p = &cfg.particles;
     if p.count == 0 || p.count > MAX_PARTICLES {
         return Err(format!(
@@ -126,7 +126,7 @@ fn particles(cfg: &SceneConfig) -> Result<ParticleParams, String> {
     })
 }
 
-fn contact(
+pub(super) fn contact(
     cfg: &SceneConfig,
     pressure: Option<f64>,
     d: f64,
@@ -231,7 +231,7 @@ fn control(
     fluid: Option<&FluidParams>,
     warnings: &mut Vec<String>,
 ) -> Result<(ControlParams, Option<f64>), String> {
-    let c = &cfg.control;
+    let c = cfg.control();
     if c.viscous_number.is_some() && (c.shear_rate.is_some() || c.inertial_number.is_some()) {
         return Err("control: give one of control.shear_rate, control.inertial_number or control.viscous_number, not several".into());
     }
@@ -333,21 +333,12 @@ fn cell(cfg: &SceneConfig, p: &ParticleParams, target: Target) -> Result<CellPar
     })
 }
 
-fn run(
-    cfg: &SceneConfig,
-    base_dir: &Path,
+/// `run.timestep_fraction` (default `DEFAULT_TIMESTEP_FRACTION`), a warning above
+/// `WARN_TIMESTEP_FRACTION`.
+pub(super) fn timestep_fraction(
+    r: &super::config::RunConfig,
     warnings: &mut Vec<String>,
-) -> Result<(RunParams, f64), String> {
-    let r = &cfg.run;
-    let strain = check("run.strain", r.strain, Range::POSITIVE)?;
-    let steady_strain = match r.steady_strain {
-        SteadyStrain::Auto => None,
-        SteadyStrain::At(s) => Some(check(
-            "run.steady_strain",
-            s,
-            Range::closed_open(0.0, strain),
-        )?),
-    };
+) -> Result<f64, String> {
     let dt = r.timestep_fraction.unwrap_or(DEFAULT_TIMESTEP_FRACTION);
     let dt = check("run.timestep_fraction", dt, Range::open_closed(0.0, MAX_TIMESTEP_FRACTION))
         .map_err(|e| format!("{e} (explicit integration does not resolve a collision beyond {MAX_TIMESTEP_FRACTION} t_c)"))?;
@@ -356,6 +347,30 @@ fn run(
             "run.timestep_fraction = {dt} is above {WARN_TIMESTEP_FRACTION}: collisions are resolved coarsely (restitution and overlaps off by a few %)"
         ));
     }
+    Ok(dt)
+}
+
+fn run(
+    cfg: &SceneConfig,
+    base_dir: &Path,
+    warnings: &mut Vec<String>,
+) -> Result<(RunParams, f64), String> {
+    let r = &cfg.run;
+    let strain = check(
+        "run.strain",
+        r.strain
+            .ok_or("run.strain is required (the total shear strain)")?,
+        Range::POSITIVE,
+    )?;
+    let steady_strain = match r.steady_strain {
+        SteadyStrain::Auto => None,
+        SteadyStrain::At(s) => Some(check(
+            "run.steady_strain",
+            s,
+            Range::closed_open(0.0, strain),
+        )?),
+    };
+    let dt = timestep_fraction(r, warnings)?;
     let sample_strain = check(
         "run.sample_strain",
         r.sample_strain.unwrap_or(DEFAULT_SAMPLE_STRAIN),
@@ -418,6 +433,13 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         super::pfv::check_pfv(p)?;
         return Err(super::pfv::MOVING_PFV.into());
     }
+    if cfg.cell.kind == CellKindName::Bed {
+        return super::bed::validate(cfg, base_dir);
+    }
+    if cfg.control.is_none() {
+        return Err("missing section [control]".into());
+    }
+    super::bed::refuse_bed_keys(cfg)?;
     let mut particles = particles(cfg)?;
     let (species, cohesive_pairs) = super::species::resolve(
         cfg.species.as_deref(),
@@ -506,7 +528,7 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         friction: cfg.measure.friction,
         stiffness_ratio,
         inertial_number,
-        viscous_number: cfg.control.viscous_number,
+        viscous_number: cfg.control().viscous_number,
         fluid,
         profiles,
         warnings,

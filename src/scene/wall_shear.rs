@@ -46,7 +46,7 @@ pub struct ProfileSettings {
 
 /// The keys that belong to the wall-shear cell, as (key path, given).
 fn wall_keys(cfg: &SceneConfig) -> [(&'static str, bool); 8] {
-    let (c, k) = (&cfg.cell, &cfg.control);
+    let (c, k) = (&cfg.cell, cfg.control());
     [
         ("cell.gap", c.gap.is_some()),
         (
@@ -84,7 +84,7 @@ pub fn resolve(
     p: &ParticleParams,
 ) -> Result<(CellParams, ControlParams), String> {
     debug_assert_eq!(cfg.cell.kind, CellKindName::WallShear);
-    let (c, k) = (&cfg.cell, &cfg.control);
+    let (c, k) = (&cfg.cell, cfg.control());
     let not_here = [
         ("control.shear_rate", k.shear_rate.is_some(), "drive the top wall with control.wall_velocity or control.wall_force"),
         ("control.inertial_number", k.inertial_number.is_some(), "drive the top wall with control.wall_velocity or control.wall_force"),
@@ -153,17 +153,7 @@ pub fn resolve(
             ));
         }
     }
-    let gravity = match &cfg.gravity {
-        Some(g) => {
-            for (i, v) in g.vector.iter().enumerate() {
-                if !v.is_finite() {
-                    return Err(format!("gravity.vector[{i}] = {v} is not a finite number"));
-                }
-            }
-            g.vector
-        }
-        None => [0.0; 3],
-    };
+    let gravity = super::gravity::resolve(cfg.gravity.as_ref())?.unwrap_or([0.0; 3]);
     let gap = gap_d * d;
     let wp = WallShearParams {
         gap,

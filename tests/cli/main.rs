@@ -17,6 +17,7 @@ mod cli_fit;
 mod cli_fit_export;
 mod cli_merge;
 mod cli_run;
+mod cli_run_bed;
 mod cli_run_determinism;
 mod cli_run_resume;
 mod cli_run_sweep;
