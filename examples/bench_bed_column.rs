@@ -5,7 +5,8 @@
 //! same Δt, measured alternately (dry, wet, dry, wet, …) in one run so that the ratio is
 //! meaningful on a shared machine. Prints particle-steps/s of each and the ratio.
 //!
-//! `cargo run --release --example bench_bed_column [-- N [STEPS_PER_MEASURE]]`
+//! `cargo run --release --example bench_bed_column [-- N [STEPS_PER_MEASURE [THREADS]]]`
+//! (defaults 2000, 2000, 1; the column's per-grain passes run on the run's threads).
 
 use rheocal::sim::base::bed_params::Inflow;
 use rheocal::sim::presets::{seed001_air, seed001_bed};
@@ -16,6 +17,7 @@ fn main() {
     let mut args = std::env::args().skip(1).map(|a| a.parse::<u64>().ok());
     let n = args.next().flatten().unwrap_or(2000) as usize;
     let steps = args.next().flatten().unwrap_or(2000);
+    let threads = args.next().flatten().unwrap_or(1) as usize;
     let mut air = seed001_air(0.0, 1.0);
     air.inflow = Inflow {
         initial: 1.0,
@@ -24,7 +26,7 @@ fn main() {
     };
     let side = (n as f64 / 5.0).sqrt().max(6.0);
     let mut wet_params = seed001_bed(n, side, [0.0, -9.81, 0.0], Some(air), 1.0);
-    wet_params.run.threads = 1;
+    wet_params.run.threads = threads;
     let mut dry_params = wet_params.clone();
     if let rheocal::sim::CellKind::Bed(b) = &mut dry_params.cell.kind {
         b.column = None;
@@ -36,7 +38,7 @@ fn main() {
     dry.prepare().unwrap();
     dry.set_timestep(wet.timestep()).unwrap();
     eprintln!(
-        "N = {n} over {side:.1} d × {side:.1} d: both settled in {:.1} s, couplings {:?} / {:?}",
+        "N = {n} over {side:.1} d × {side:.1} d, {threads} thread(s): both settled in {:.1} s, couplings {:?} / {:?}",
         t.elapsed().as_secs_f64(),
         wet.coupling_names(),
         dry.coupling_names()

@@ -4,6 +4,7 @@
 #[path = "../support/common.rs"]
 mod common;
 
+mod bed_at_rest;
 mod bed_fluidization;
 mod column_fixed_bed;
 mod lubrication_squeeze;

@@ -118,6 +118,10 @@ pub struct ColumnCoupling {
     drag_y: Vec<f64>,
 }
 
+/// Grains per parallel task of the column's per-grain passes (amortises rayon's task
+/// overhead; each grain's result is its own, so the bits do not depend on the split).
+pub const COLUMN_MIN_LEN: usize = 256;
+
 impl ColumnCoupling {
     /// A column from height `bottom` to the top of `w`'s cell, fluid at rest, for grains of
     /// mean diameter d and density ρ_s under gravity g.
@@ -157,37 +161,50 @@ impl ColumnCoupling {
     /// The drag part of the force on each free grain and the cells' drag sums, from the fluid's
     /// current velocities.
     fn drag_pass(&mut self, w: &World) {
+        use rayon::prelude::*;
         let (vd, f) = (&self.voidage, &self.fluid);
         let rho_varies = matches!(
             self.params.fluid,
             crate::sim::base::bed_params::FluidModel::IdealGas { .. }
         );
+        let beta = self.beta;
         self.drag.resize(w.len(), [0.0; 3]);
+        // Each grain's drag on its own: in parallel, the same bits whatever the threads.
+        self.drag
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(COLUMN_MIN_LEN)
+            .for_each(|(i, out)| {
+                if vd.cell[i] == NOT_IN_COLUMN {
+                    *out = [0.0; 3];
+                    return;
+                }
+                let (k, wk) = (vd.cell[i] as usize, vd.weight[i]);
+                let eps = vd.at(i, &f.eps);
+                let u = if wk < 1.0 {
+                    add(scale(f.vel[k], wk), scale(f.vel[k + 1], 1.0 - wk))
+                } else {
+                    f.vel[k]
+                };
+                let slip = sub(u, w.vel[i]);
+                let speed = (slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]).sqrt();
+                let law = if rho_varies {
+                    beta.with_density(vd.at(i, &f.rho))
+                } else {
+                    beta
+                };
+                // Seed 001 eq. 7, drag part: β V_p/(1 − ε_f) (u_f − v_p).
+                let c = law.beta(eps, speed) * vd.volume[i] / (1.0 - eps);
+                *out = scale(slip, c);
+            });
+        // The cells' sums in particle order (serial: a fixed summation order).
         self.cell_drag.clear();
         self.cell_drag.resize(self.grid.cells, [0.0; 3]);
         for i in 0..w.len() {
             if vd.cell[i] == NOT_IN_COLUMN {
-                self.drag[i] = [0.0; 3];
                 continue;
             }
-            let (k, wk) = (vd.cell[i] as usize, vd.weight[i]);
-            let eps = vd.at(i, &f.eps);
-            let u = if wk < 1.0 {
-                add(scale(f.vel[k], wk), scale(f.vel[k + 1], 1.0 - wk))
-            } else {
-                f.vel[k]
-            };
-            let slip = sub(u, w.vel[i]);
-            let speed = (slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]).sqrt();
-            let law = if rho_varies {
-                self.beta.with_density(vd.at(i, &f.rho))
-            } else {
-                self.beta
-            };
-            // Seed 001 eq. 7, drag part: β V_p/(1 − ε_f) (u_f − v_p).
-            let c = law.beta(eps, speed) * vd.volume[i] / (1.0 - eps);
-            let fd = scale(slip, c);
-            self.drag[i] = fd;
+            let (k, wk, fd) = (vd.cell[i] as usize, vd.weight[i], self.drag[i]);
             self.cell_drag[k] = add(self.cell_drag[k], scale(fd, wk));
             if wk < 1.0 {
                 self.cell_drag[k + 1] = add(self.cell_drag[k + 1], scale(fd, 1.0 - wk));
@@ -246,17 +263,22 @@ impl Coupling for ColumnCoupling {
             self.grid.cell_volume(),
             self.grid.dy,
         );
-        let vd = &self.voidage;
-        for i in 0..w.len() {
-            if vd.cell[i] == NOT_IN_COLUMN {
-                continue;
-            }
-            // Seed 001 eq. 7, pressure part: −V_p ∇p_f, ∇p_f interpolated with the weights.
-            let grad = vd.at(i, &self.fluid.dpdy);
-            let mut f = self.drag[i];
-            f[1] -= vd.volume[i] * grad;
-            loads.force[i] = add(loads.force[i], f);
-        }
+        let (vd, dpdy, drag) = (&self.voidage, &self.fluid.dpdy, &self.drag);
+        use rayon::prelude::*;
+        loads.force[..w.len()]
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(COLUMN_MIN_LEN)
+            .for_each(|(i, load)| {
+                if vd.cell[i] == NOT_IN_COLUMN {
+                    return;
+                }
+                // Seed 001 eq. 7, pressure part: −V_p ∇p_f, ∇p_f interpolated with the weights.
+                let grad = vd.at(i, dpdy);
+                let mut f = drag[i];
+                f[1] -= vd.volume[i] * grad;
+                *load = add(*load, f);
+            });
         self.fluid
             .lateral(&self.cell_drag, self.grid.cell_volume(), dt);
     }

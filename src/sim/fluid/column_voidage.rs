@@ -77,6 +77,9 @@ pub fn cap_fraction(h: f64, r: f64) -> f64 {
 /// Marker of a particle the column does not see (a fixed base grain).
 pub const NOT_IN_COLUMN: u32 = u32::MAX;
 
+/// Grains per parallel task of the binning (amortises rayon's task overhead).
+pub const BIN_MIN_LEN: usize = 256;
+
 /// The grains binned into the column: each free grain's cell and weight, each cell's solid
 /// fraction φ_k and solid volume flux J_k = Σ V_p w v_y / V_cell (m/s). Scratch reused from
 /// step to step (no allocation once sized).
@@ -106,17 +109,31 @@ impl Voidage {
         self.phi.resize(grid.cells, 0.0);
         self.flux.clear();
         self.flux.resize(grid.cells, 0.0);
+        // Each grain's cell, weight and volume on its own: in parallel (the same bits
+        // whatever the threads); the cells' sums after, in particle order.
+        use rayon::prelude::*;
+        self.cell
+            .par_iter_mut()
+            .zip(self.weight.par_iter_mut())
+            .zip(self.volume.par_iter_mut())
+            .enumerate()
+            .with_min_len(BIN_MIN_LEN)
+            .for_each(|(i, ((cell, weight), volume))| {
+                if !w.is_grain(i) {
+                    *cell = NOT_IN_COLUMN;
+                    return;
+                }
+                let r = w.radius[i];
+                let (k, f) = grid.split(w.pos[i][1], r);
+                *cell = k as u32;
+                *weight = f;
+                *volume = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+            });
         for i in 0..n {
-            if !w.is_grain(i) {
-                self.cell[i] = NOT_IN_COLUMN;
+            if self.cell[i] == NOT_IN_COLUMN {
                 continue;
             }
-            let r = w.radius[i];
-            let v = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
-            let (k, f) = grid.split(w.pos[i][1], r);
-            self.cell[i] = k as u32;
-            self.weight[i] = f;
-            self.volume[i] = v;
+            let (k, f, v) = (self.cell[i] as usize, self.weight[i], self.volume[i]);
             let vy = w.vel[i][1];
             self.phi[k] += f * v;
             self.flux[k] += f * v * vy;
