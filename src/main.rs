@@ -36,6 +36,8 @@ enum Command {
     Permeability(cli::permeability::Args),
     /// Speed against accuracy: a ladder of fidelities of one scene, charted and concluded.
     Chart(cli::chart::Args),
+    /// The largest stable Δt/t_c of each integration scheme of a scene, by bisection.
+    Stability(cli::stability::Args),
 }
 
 /// The start of the message `print!`/`println!` panic with when stdout is gone (std's
@@ -79,6 +81,7 @@ fn main() {
         Some(Command::Merge(a)) => cli::merge::main(a),
         Some(Command::Permeability(a)) => cli::permeability::main(a),
         Some(Command::Chart(a)) => cli::chart::main(a),
+        Some(Command::Stability(a)) => cli::stability::main(a),
     });
     match result {
         Ok(Ok(())) => {}

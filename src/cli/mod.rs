@@ -21,6 +21,7 @@ pub mod run;
 pub mod run_files;
 pub mod run_snapshots;
 pub mod run_walls;
+pub mod stability;
 pub mod sweep;
 
 pub use error::CliError;

@@ -44,11 +44,7 @@ fn chart(scene: &Path, out: &Path, extra: &[&str]) -> (Option<i32>, String, Stri
         .args(extra)
         .output()
         .unwrap();
-    (
-        o.status.code(),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
+    common::outcome(o)
 }
 
 fn rows(out: &Path) -> Vec<HashMap<String, String>> {

@@ -21,6 +21,7 @@ mod cli_run_determinism;
 mod cli_run_resume;
 mod cli_run_sweep;
 mod cli_snapshots;
+mod cli_stability;
 mod demo_quick;
 mod plot_profile;
 mod snapshot_vtu;

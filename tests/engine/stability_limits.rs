@@ -245,3 +245,43 @@ fn explicit_lubrication_limit_is_two_m_over_nu_and_maxwell_holds_far_past_it() {
         assert!(!film_stable(NormalLubricationScheme::Explicit, factor * limit).unwrap());
     }
 }
+
+/// The time-step bound of the lubrication coupling counts the explicit normal dashpot under
+/// the explicit update — its pair rate 2/(2m*/ν(εa)) on top of the tangential, rolling and
+/// twisting rates, times `LUBRICATED_NEIGHBOURS_AT_FLOOR` — and not under the Maxwell
+/// update, which integrates it exactly. Before, the explicit update got the Maxwell update's
+/// Δt and ran far past 2m*/ν (the stability map found it blew up there).
+#[test]
+fn explicit_rate_counts_the_normal_dashpot_only_under_the_explicit_update() {
+    use rheocal::sim::coupling::Coupling;
+    use rheocal::sim::lubrication_stage::LUBRICATED_NEIGHBOURS_AT_FLOOR;
+    let law = common::full_lubrication(ETA, 1e-3, STIFFNESS);
+    let cell = LeesEdwardsCell {
+        l: [20.0 * A; 3],
+        offset: 0.0,
+    };
+    let w = World::new(
+        cell,
+        vec![[5.0 * A; 3], [12.0 * A; 3]],
+        vec![A, 0.8 * A],
+        LUB_RHO,
+    );
+    let rate = |scheme| {
+        let stage = LubricationStage::new(law, scheme, A, 0.15 * A, LUB_RHO);
+        (stage.explicit_rate(&w), stage.explicit_terms())
+    };
+    let (maxwell, maxwell_terms) = rate(NormalLubricationScheme::Maxwell);
+    let (explicit, explicit_terms) = rate(NormalLubricationScheme::Explicit);
+    // The lightest sphere (r = 0.8 a) against its twin: m* = m/2, ν at the floor εa.
+    let (r, m) = (0.8 * A, LUB_RHO * 4.0 / 3.0 * PI * (0.8 * A).powi(3));
+    let nu = law.lubrication.normal_resistance(r, 1e-3 * r);
+    let normal_rate = 2.0 / explicit_dt_limit(0.5 * m, nu);
+    let added = (explicit - maxwell) / LUBRICATED_NEIGHBOURS_AT_FLOOR;
+    assert!(
+        (added / normal_rate - 1.0).abs() < 1e-12,
+        "added pair rate {added} against ν/m* = {normal_rate}"
+    );
+    assert!(
+        maxwell > 0.0 && explicit_terms.contains("normal") && !maxwell_terms.contains("normal")
+    );
+}

@@ -121,7 +121,9 @@ fn ci_suspension_follows_boyer_mu_and_phi_and_lubrication_takes_over_the_shear_s
 fn maxwell_stays_bounded_at_a_roughness_where_the_explicit_normal_dashpot_blows_up() {
     use rheocal::sim::contact::maxwell::explicit_dt_limit;
     use rheocal::sim::NormalLubricationScheme;
-    let shear = |scheme: NormalLubricationScheme| {
+    // `at`: run at this Δt (the Maxwell update's) instead of the engine's own, which for the
+    // explicit update counts its normal dashpot and would stay below 2m*/ν.
+    let shear = |scheme: NormalLubricationScheme, at: Option<f64>| {
         let mut p = scene();
         let s = p.suspension.as_mut().unwrap();
         s.lubrication.as_mut().unwrap().roughness = 1e-3;
@@ -140,12 +142,15 @@ fn maxwell_stays_bounded_at_a_roughness_where_the_explicit_normal_dashpot_blows_
             .fold(f64::INFINITY, f64::min);
         let m_eff = 0.5 * p.particles.density * 4.0 / 3.0 * std::f64::consts::PI * r_min.powi(3);
         let limit = explicit_dt_limit(m_eff, lub.normal_resistance(r_min, lub.roughness * r_min));
+        if let Some(dt) = at {
+            sim.probe_timestep(dt).unwrap();
+        }
         let dt = sim.timestep();
         let mut samples = Vec::new();
         let result = sim.run_shear(1.0, 0.02, &mut |s| samples.push(s.clone()));
         (dt, limit, result, samples)
     };
-    let (dt, limit, result, samples) = shear(NormalLubricationScheme::Maxwell);
+    let (dt, limit, result, samples) = shear(NormalLubricationScheme::Maxwell, None);
     eprintln!("ε = 1e-3: Δt = {dt:.3e} s, explicit normal limit 2m*/ν(εa) = {limit:.3e} s");
     assert!(dt > 5.0 * limit, "Δt {dt} vs explicit limit {limit}");
     result.expect("the Maxwell element runs at this step");
@@ -157,7 +162,7 @@ fn maxwell_stays_bounded_at_a_roughness_where_the_explicit_normal_dashpot_blows_
     assert!(p_mean > 50.0 && p_mean < 400.0, "P {p_mean}");
     assert!(mu_mean > 0.5 && mu_mean < 3.0, "μ {mu_mean}");
 
-    let (_, _, result, samples) = shear(NormalLubricationScheme::Explicit);
+    let (_, _, result, samples) = shear(NormalLubricationScheme::Explicit, Some(dt));
     let blew_up = match &result {
         Err(e) => {
             eprintln!("explicit: {e}");

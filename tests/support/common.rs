@@ -79,6 +79,15 @@ pub fn run(scene: &Path, out: &Path, extra: &[&str]) -> Output {
 }
 
 /// Panics with the command's stderr unless it exited with code 0.
+/// A finished command's exit code, stdout and stderr (as text).
+pub fn outcome(o: Output) -> (Option<i32>, String, String) {
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stdout).into(),
+        String::from_utf8_lossy(&o.stderr).into(),
+    )
+}
+
 pub fn ok(o: &Output) {
     assert_eq!(
         o.status.code(),

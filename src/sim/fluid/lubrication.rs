@@ -238,17 +238,28 @@ impl Coupling for LubricationStage {
 
     /// The network bound of the lightest sphere's explicit terms (sheet §1.7 per pair,
     /// `LUBRICATED_NEIGHBOURS_AT_FLOOR` pairs at the floor: the damping matrix is Σ_p P_p,
-    /// ‖·‖ ≤ Z max‖P_p‖).
+    /// ‖·‖ ≤ Z max‖P_p‖). The normal dashpot ν(h)·vn counts only under the explicit update
+    /// (rate 2/(2m*/ν(εa)), sheet §1.7); the Maxwell update integrates it exactly.
     fn explicit_rate(&self, w: &World) -> f64 {
         let (r, m) = lightest_sphere(w, self.density);
         let lim = self.law.lubrication.explicit_limits(r, r, m, m);
-        // Each limit is 2/rate; the rates of the three explicit terms of one pair add up.
-        let pair_rate = 2.0 / lim.tangential + 2.0 / lim.rolling + 2.0 / lim.twisting;
+        // Each limit is 2/rate; the rates of the explicit terms of one pair add up.
+        let mut pair_rate = 2.0 / lim.tangential + 2.0 / lim.rolling + 2.0 / lim.twisting;
+        if self.scheme == NormalLubricationScheme::Explicit {
+            pair_rate += 2.0 / lim.normal;
+        }
         LUBRICATED_NEIGHBOURS_AT_FLOOR * pair_rate
     }
 
     fn explicit_terms(&self) -> &'static str {
-        "lubrication resistances (tangential, rolling, twisting) of the lightest pair"
+        match self.scheme {
+            NormalLubricationScheme::Explicit => {
+                "lubrication resistances (normal, tangential, rolling, twisting) of the lightest pair"
+            }
+            NormalLubricationScheme::Maxwell => {
+                "lubrication resistances (tangential, rolling, twisting) of the lightest pair"
+            }
+        }
     }
 
     fn timestep_limit_reason(&self) -> &'static str {
