@@ -16,6 +16,7 @@ pub mod merge;
 pub mod permeability;
 pub mod plan;
 pub mod plan_flow;
+pub mod plan_probe;
 pub mod progress;
 pub mod run;
 pub mod run_files;

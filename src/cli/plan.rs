@@ -20,6 +20,13 @@ pub struct Args {
     /// Print the plan as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Estimate the wall time from a rate measured on the scene (a short probe of its
+    /// packing with its physics, `plan_probe`) instead of the nominal dry rate.
+    #[arg(long)]
+    pub measure: bool,
+    /// Timed steps of the probe (per round and case).
+    #[arg(long, default_value_t = 300)]
+    pub measure_steps: u64,
 }
 
 fn opt(v: Option<f64>, fmt: impl Fn(f64) -> String, none: &str) -> String {
@@ -45,18 +52,42 @@ pub fn main(args: &Args) -> Result<(), CliError> {
         return super::plan_flow::main(&args.scene, args.json);
     }
     if is_sweep(&args.scene) {
+        if args.measure {
+            return Err(CliError::bad(
+                "--measure probes one scene; give one point's scene file",
+            ));
+        }
         let sweep = load_sweep(&args.scene).map_err(|e| CliError::bad(e.to_string()))?;
         return sweep_plan(&sweep, args.json);
     }
     let scene = scene::load(&args.scene).map_err(|e| CliError::bad(e.to_string()))?;
     let p = plan_of(&scene)?;
+    let measured = if args.measure {
+        Some(super::plan_probe::measure(
+            scene.params(),
+            args.measure_steps,
+        )?)
+    } else {
+        None
+    };
     if args.json {
-        let v = serde_json::to_value(&p).map_err(|e| CliError::failed(format!("JSON: {e}")))?;
+        let mut v = serde_json::to_value(&p).map_err(|e| CliError::failed(format!("JSON: {e}")))?;
+        if let (Some(m), Some(map)) = (&measured, v.as_object_mut()) {
+            map.insert("nominal_estimated_wall_s".into(), json!(p.estimated_wall_s));
+            map.insert("estimated_wall_s".into(), json!(measured_wall_s(&p, m)));
+            map.insert("measured".into(), json!(m));
+            map.insert("cost_factor".into(), json!(m.cost_factor()));
+        }
         println!("{v:#}");
         return Ok(());
     }
-    print_plan(&scene, &p);
+    print_plan(&scene, &p, measured.as_ref());
     Ok(())
+}
+
+/// The shear phase's wall time at the measured rate, s (the wall particles are stepped too).
+fn measured_wall_s(p: &Plan, m: &super::plan_probe::Measured) -> f64 {
+    (p.particles + p.wall_particles) as f64 * p.shear_steps / m.particle_steps_per_s
 }
 
 /// `rheocal plan` on a sweep: each point's figures and warnings, and the total cost.
@@ -124,7 +155,7 @@ fn sweep_plan(sweep: &Sweep, as_json: bool) -> Result<(), CliError> {
 }
 
 /// The text plan of one scene.
-fn print_plan(scene: &Scene, p: &Plan) {
+fn print_plan(scene: &Scene, p: &Plan, measured: Option<&super::plan_probe::Measured>) {
     println!("scene {} (hash {})", scene.file, scene.hash);
     println!(
         "  particles            {} grains{} ({} contacts)",
@@ -219,10 +250,30 @@ fn print_plan(scene: &Scene, p: &Plan) {
             "  shear steps          {:.3e} (plus preparation)",
             p.shear_steps
         );
-        println!(
-            "  estimated wall time  {:.3e} s at a nominal {:.1e} particle-steps/s",
-            p.estimated_wall_s, p.nominal_particle_steps_per_s
-        );
+        match measured {
+            Some(m) => {
+                let physics = if m.couplings.is_empty() {
+                    "dry".to_string()
+                } else {
+                    format!(
+                        "with {}: {:.2}× the cost of the same packing dry",
+                        m.couplings.join(", "),
+                        m.cost_factor()
+                    )
+                };
+                println!(
+                    "  estimated wall time  {:.3e} s at a measured {:.3e} particle-steps/s ({} grains, {physics}; probe {:.1} s)",
+                    measured_wall_s(p, m),
+                    m.particle_steps_per_s,
+                    m.particles,
+                    m.probe_s
+                );
+            }
+            None => println!(
+                "  estimated wall time  {:.3e} s at a nominal {:.1e} particle-steps/s (dry; --measure times this scene's physics)",
+                p.estimated_wall_s, p.nominal_particle_steps_per_s
+            ),
+        }
     } else {
         println!("  shear steps          unknown (no steady shear rate expected)");
     }

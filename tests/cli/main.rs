@@ -16,6 +16,7 @@ mod cli_eval;
 mod cli_fit;
 mod cli_fit_export;
 mod cli_merge;
+mod cli_plan_measure;
 mod cli_run;
 mod cli_run_determinism;
 mod cli_run_resume;
