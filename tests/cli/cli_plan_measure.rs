@@ -1,38 +1,14 @@
 //! `rheocal plan --measure` (issue 21): the wall-time estimate from a rate measured on the
-//! scene with its physics. A lubricated scene (100 grains, films to ε = 0.001 a, cut-off
-//! 0.5 a) is estimated at its measured rate, which the probe also times dry on the same
+//! scene with its physics. The stability test's lubricated scene (100 grains, films to
+//! ε = 0.001 a, cut-off 0.5 a) is estimated at its measured rate, which the probe also times dry on the same
 //! packing at the same Δt, side by side: its estimate is the dry estimate times the measured
-//! cost factor, and that factor is well above 1 (each grain carries several films, each
-//! costlier than a contact). A dry scene is estimated at its own rate, factor 1. About 2 s.
+//! cost factor, and that factor is above 1 (each grain carries several films, each
+//! costlier than a contact). Its dry twin is estimated at its own rate, factor 1. About 2 s.
 
+use crate::cli_stability::{wet_scene, SCENE};
 use crate::common;
 use common::{bin, tmp};
 use serde_json::Value;
-
-const WET: &str = r#"
-[particles]
-count = 100
-diameter = 1.0e-3
-polydispersity = 0.0
-density = 2500.0
-[contact]
-model = "linear"
-stiffness_ratio = 1.0e4
-restitution = 0.5
-friction = 0.0
-[fluid]
-viscosity = 1.0
-density = 1000.0
-[lubrication]
-roughness = 0.001
-cutoff = 0.5
-[control]
-pressure = 1000.0
-viscous_number = 0.01
-[run]
-strain = 1.0
-seed = 3
-"#;
 
 fn plan_measured(name: &str, text: &str) -> Value {
     let dir = tmp(name);
@@ -54,7 +30,7 @@ fn num(v: &Value, k: &str) -> f64 {
 
 #[test]
 fn lubricated_estimate_is_the_dry_one_times_the_measured_cost_factor() {
-    let wet = plan_measured("plan_measure_wet", WET);
+    let wet = plan_measured("plan_measure_wet", &wet_scene());
     let m = &wet["measured"];
     assert_eq!(m["couplings"], serde_json::json!(["lubrication"]));
     let (rate, dry_rate) = (
@@ -71,10 +47,11 @@ fn lubricated_estimate_is_the_dry_one_times_the_measured_cost_factor() {
         (estimate / (dry_estimate * factor) - 1.0).abs() < 1e-9,
         "{estimate} against {dry_estimate} × {factor}"
     );
-    assert!(factor > 1.5, "lubrication costs {factor}× a dry step");
+    // Measured 2.4–4.7 on the shared 2-core machine; only "more than dry" is asserted (timing noise).
+    assert!(factor > 1.0, "lubrication costs {factor}× a dry step");
     assert!(num(&wet, "nominal_estimated_wall_s") > 0.0);
 
-    let dry = plan_measured("plan_measure_dry", &WET.replace("[fluid]\nviscosity = 1.0\ndensity = 1000.0\n[lubrication]\nroughness = 0.001\ncutoff = 0.5\n", "").replace("viscous_number = 0.01", "inertial_number = 0.01"));
+    let dry = plan_measured("plan_measure_dry", SCENE);
     assert!(dry["measured"]["dry_particle_steps_per_s"].is_null());
     assert_eq!(num(&dry, "cost_factor"), 1.0);
     let own = num(&dry, "particles") * num(&dry, "shear_steps")

@@ -26,7 +26,7 @@ use rheocal::sim::{ElasticModel, Simulation};
 use serde_json::Value;
 use std::path::Path;
 
-const SCENE: &str = r#"
+pub const SCENE: &str = r#"
 [particles]
 count = 100
 diameter = 1.0e-3
@@ -46,7 +46,7 @@ seed = 3
 "#;
 
 /// The same grains in a viscous fluid at Iv = 0.01 with films down to ε = 0.001 a.
-fn wet_scene() -> String {
+pub fn wet_scene() -> String {
     SCENE.replace(
         "[control]\npressure = 1000.0\ninertial_number = 0.01",
         "[fluid]\nviscosity = 1.0\ndensity = 1000.0\n[lubrication]\nroughness = 0.001\ncutoff = 0.5\n[control]\npressure = 1000.0\nviscous_number = 0.01",
