@@ -16,12 +16,14 @@ pub mod merge;
 pub mod permeability;
 pub mod plan;
 pub mod plan_flow;
+pub mod plan_probe;
 pub mod progress;
 pub mod run;
 pub mod run_bed;
 pub mod run_files;
 pub mod run_snapshots;
 pub mod run_walls;
+pub mod stability;
 pub mod sweep;
 
 pub use error::CliError;
