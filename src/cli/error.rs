@@ -1,6 +1,7 @@
 //! The one error type every subcommand returns, and its exit code:
 //! 2 for bad input (a file, a key, a flag, a value), 1 for a run that failed.
 
+use rheocal::sim::SimError;
 use std::fmt;
 
 /// A user-facing error: one line, and the exit code it maps to.
@@ -56,5 +57,13 @@ impl From<std::io::Error> for CliError {
             return CliError::ClosedStdout;
         }
         CliError::Failed(format!("I/O error: {e}"))
+    }
+}
+
+/// Engine errors: refused parameters are bad input (exit 2), the rest a failed run (exit 1).
+pub fn sim_error(e: SimError) -> CliError {
+    match e {
+        SimError::BadParams(m) => CliError::bad(m),
+        other => CliError::failed(other.to_string()),
     }
 }

@@ -54,7 +54,7 @@ fn rates(sims: &mut [&mut Simulation], steps: u64) -> Result<Vec<f64>, CliError>
     let mut best = vec![0.0f64; sims.len()];
     for _ in 0..PROBE_ROUNDS {
         for (k, sim) in sims.iter_mut().enumerate() {
-            let r = sim.shear_speed(steps).map_err(super::run::sim_error)?;
+            let r = sim.shear_speed(steps).map_err(super::error::sim_error)?;
             best[k] = best[k].max(r);
         }
     }
@@ -77,8 +77,8 @@ pub fn measure(params: &SimParams, steps: u64) -> Result<Measured, CliError> {
             ))
         }
     }
-    let mut wet = Simulation::new(&p).map_err(super::run::sim_error)?;
-    wet.prepare().map_err(super::run::sim_error)?;
+    let mut wet = Simulation::new(&p).map_err(super::error::sim_error)?;
+    wet.prepare().map_err(super::error::sim_error)?;
     let couplings: Vec<String> = wet.coupling_names().iter().map(|s| s.to_string()).collect();
     let mut dry_params = p.clone();
     dry_params.suspension = None;
@@ -86,22 +86,22 @@ pub fn measure(params: &SimParams, steps: u64) -> Result<Measured, CliError> {
         None
     } else {
         // The same prepared packing, without the couplings, at the wet Δt.
-        let mut d = Simulation::new(&dry_params).map_err(super::run::sim_error)?;
+        let mut d = Simulation::new(&dry_params).map_err(super::error::sim_error)?;
         let file =
             std::env::temp_dir().join(format!("rheocal-plan-probe-{}.json", std::process::id()));
-        wet.save_packing(&file).map_err(super::run::sim_error)?;
+        wet.save_packing(&file).map_err(super::error::sim_error)?;
         let loaded = d.load_packing(&file);
         let _ = std::fs::remove_file(&file);
-        loaded.map_err(super::run::sim_error)?;
+        loaded.map_err(super::error::sim_error)?;
         d.probe_timestep(wet.timestep())
-            .map_err(super::run::sim_error)?;
+            .map_err(super::error::sim_error)?;
         Some(d)
     };
     let warm = |s: &mut Simulation| s.shear_speed(PROBE_WARMUP_STEPS).map(|_| ());
-    warm(&mut wet).map_err(super::run::sim_error)?;
+    warm(&mut wet).map_err(super::error::sim_error)?;
     let measured = match dry.as_mut() {
         Some(d) => {
-            warm(d).map_err(super::run::sim_error)?;
+            warm(d).map_err(super::error::sim_error)?;
             let r = rates(&mut [d, &mut wet], steps)?;
             (r[1], Some(r[0]))
         }

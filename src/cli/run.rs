@@ -55,13 +55,7 @@ pub struct Args {
 /// The checkpoint file in a run's output folder.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 
-/// Engine errors: refused parameters are bad input (exit 2), the rest a failed run (exit 1).
-pub fn sim_error(e: SimError) -> CliError {
-    match e {
-        SimError::BadParams(m) => CliError::bad(m),
-        other => CliError::failed(other.to_string()),
-    }
-}
+pub use super::error::sim_error;
 
 /// The sign convention of N1 and N2 in summary.json and rheology.csv.
 pub const NORMAL_STRESS_DEFINITIONS: &str = "N1 = sigma_xx - sigma_yy, N2 = sigma_yy - sigma_zz, with sigma compression positive (x flow, y gradient, z vorticity): the opposite sign of the usual rheology convention (tension positive), in which N1 = -(this N1) and N2 = -(this N2); N1 > 0 here means the flow direction is more compressed than the gradient direction";

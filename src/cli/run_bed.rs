@@ -37,12 +37,12 @@ pub fn run_bed(scene: &Scene, out: &Path, progress: &Progress) -> Result<Value, 
         "params": p,
     });
     write_atomic(&out.join("scene.resolved.json"), &format!("{resolved:#}\n"))?;
-    let mut sim = Simulation::new(p).map_err(super::run::sim_error)?;
+    let mut sim = Simulation::new(p).map_err(super::error::sim_error)?;
     let phase = progress.phase(&format!(
         "{} grains: raining onto the base",
         p.particles.count
     ));
-    let prep = sim.prepare().map_err(super::run::sim_error)?;
+    let prep = sim.prepare().map_err(super::error::sim_error)?;
     drop(phase);
     let phase = progress.phase(&format!("bed: {} s of physical time", bed.time));
     let mut samples = Vec::new();
@@ -53,7 +53,7 @@ pub fn run_bed(scene: &Scene, out: &Path, progress: &Progress) -> Result<Value, 
             e => CliError::failed(format!("{}: {e}", scene.file)),
         })?;
     drop(phase);
-    let geo = sim.bed_geometry().map_err(super::run::sim_error)?;
+    let geo = sim.bed_geometry().map_err(super::error::sim_error)?;
     super::csv_meta::write_csv_with_provenance(
         &out.join("fluidization.csv"),
         &fluidization_csv(&samples),

@@ -106,11 +106,11 @@ fn probe(
 ) -> Result<bool, CliError> {
     sim.restore(prepared.clone()).map_err(CliError::failed)?;
     let dt = fraction * sim.collision_time();
-    sim.probe_timestep(dt).map_err(super::run::sim_error)?;
+    sim.probe_timestep(dt).map_err(super::error::sim_error)?;
     match sim.run_shear(strain, strain / PROBE_SAMPLES, &mut |_| {}) {
         Ok(_) => Ok(true),
         Err(SimError::BlowUp { .. }) => Ok(false),
-        Err(e) => Err(super::run::sim_error(e)),
+        Err(e) => Err(super::error::sim_error(e)),
     }
 }
 
@@ -160,8 +160,8 @@ fn map_scheme(
     progress: &Progress,
 ) -> Result<(f64, Bisection), CliError> {
     progress.line(&format!("{name}: preparing the packing"));
-    let mut sim = Simulation::new(params).map_err(super::run::sim_error)?;
-    sim.prepare().map_err(super::run::sim_error)?;
+    let mut sim = Simulation::new(params).map_err(super::error::sim_error)?;
+    sim.prepare().map_err(super::error::sim_error)?;
     // The engine's own Δt for this scene, as a fraction of t_c (its safety margin).
     let own = sim.timestep() / sim.collision_time();
     let prepared = sim.state();

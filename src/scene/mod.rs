@@ -9,6 +9,7 @@ mod text_file;
 pub use text_file::read_text;
 pub mod bed;
 pub mod bond;
+pub mod cell_keys;
 pub mod checks;
 pub mod cohesion;
 pub mod config;
@@ -80,8 +81,12 @@ pub fn parse(text: &str, file: &str, base_dir: &Path) -> Result<Scene, SceneErro
     }
     let config: SceneConfig =
         toml::from_str(text).map_err(|e| diagnose::from_toml_error(&e, text, file))?;
-    let resolved =
-        validate::validate(&config, base_dir).map_err(|m| SceneError::new(file, None, m))?;
+    let resolved = if config.cell.kind == config::CellKindName::Bed && config.pfv.is_none() {
+        bed::validate(&config, base_dir)
+    } else {
+        validate::validate(&config, base_dir)
+    }
+    .map_err(|m| SceneError::new(file, None, m))?;
     let hash = hash::scene_hash(&resolved.params, resolved.friction)
         .map_err(|m| SceneError::new(file, None, m))?;
     Ok(Scene {

@@ -433,13 +433,11 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         super::pfv::check_pfv(p)?;
         return Err(super::pfv::MOVING_PFV.into());
     }
-    if cfg.cell.kind == CellKindName::Bed {
-        return super::bed::validate(cfg, base_dir);
-    }
+    // A bed is validated by `bed::validate` (the caller dispatches on the cell kind).
     if cfg.control.is_none() {
         return Err("missing section [control]".into());
     }
-    super::bed::refuse_bed_keys(cfg)?;
+    super::cell_keys::refuse_bed_keys(cfg)?;
     let mut particles = particles(cfg)?;
     let (species, cohesive_pairs) = super::species::resolve(
         cfg.species.as_deref(),
