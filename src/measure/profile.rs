@@ -83,7 +83,8 @@ const PAIR_FIELDS: usize = 9;
 #[inline]
 fn touched(grid: &ProfileGrid, yc: f64, reach: f64) -> (usize, usize) {
     let h = grid.width();
-    let first = ((yc - reach - grid.lo) / h).floor().max(0.0) as usize;
+    // An image past either end of the grid touches no bin: first = last (an empty range).
+    let first = (((yc - reach - grid.lo) / h).floor().max(0.0) as usize).min(grid.bins);
     let last = (((yc + reach - grid.lo) / h).ceil().max(0.0) as usize).min(grid.bins);
     (first, last.max(first))
 }
