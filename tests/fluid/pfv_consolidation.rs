@@ -17,8 +17,8 @@ use rheocal::sim::fluid::pfv::solve::{fluxes, PressureSolver};
 use rheocal::sim::state::world::GRAIN;
 use std::path::Path;
 
-const P0: f64 = 1000.0;
-const STEP: f64 = 200.0;
+pub(crate) const P0: f64 = 1000.0;
+pub(crate) const STEP: f64 = 200.0;
 const ETA: f64 = 0.1;
 /// The wet run's Δt is the contact one over this.
 const DT_DIVISOR: f64 = 2.0;
@@ -61,14 +61,14 @@ threads = 1
     )
 }
 
-fn prepared(count: usize, wet: bool) -> Simulation {
+pub(crate) fn prepared(count: usize, wet: bool) -> Simulation {
     let s = parse(&scene(count, wet), "consolidation.toml", Path::new(".")).expect("scene");
     let mut sim = Simulation::new(s.params()).expect("simulation");
     sim.prepare().expect("prepare");
     sim
 }
 
-fn top_y(sim: &Simulation) -> f64 {
+pub(crate) fn top_y(sim: &Simulation) -> f64 {
     sim.world().walls.expect("walls").top_y
 }
 
@@ -124,7 +124,7 @@ fn profile(c: &PfvCoupling, lo: f64, hi: f64, bins: usize) -> Vec<f64> {
     pv.iter().zip(&vv).map(|(a, b)| a / b).collect()
 }
 
-fn pfv(sim: &Simulation) -> &PfvCoupling {
+pub(crate) fn pfv(sim: &Simulation) -> &PfvCoupling {
     sim.coupling("pfv")
         .and_then(|c| c.as_any())
         .and_then(|a| a.downcast_ref::<PfvCoupling>())

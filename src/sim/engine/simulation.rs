@@ -223,6 +223,10 @@ impl Simulation {
                 "probe timestep {dt:e} s must be a positive number"
             )));
         }
+        self.pipe
+            .couplings
+            .iter_mut()
+            .for_each(|c| c.probe_timesteps());
         self.dt = dt;
         Ok(())
     }

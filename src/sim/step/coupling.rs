@@ -116,6 +116,9 @@ pub trait Coupling: Send + Sync {
     fn failure(&self) -> Option<String> {
         None
     }
+    /// Δt is being probed past the bounds (`Simulation::probe_timestep`, stability maps): a
+    /// coupling that refuses a Δt over its own stability limit at run time must run it.
+    fn probe_timesteps(&mut self) {}
     /// Its stress parts and stiffness at the last evaluation.
     fn stress(&self) -> CouplingStress {
         CouplingStress::default()

@@ -33,14 +33,19 @@
 //! rebuilds the same mesh from them (the triangulation is deterministic), so a restart
 //! continues as the uninterrupted run does.
 //!
-//! No time-step bound is derived from the mesh yet. The pressure is implicit, but the fluid
-//! forces follow the velocities of the step (as in Yade): a damping of rate c/m per grain,
-//! stable for c Δt/m < 2. The consolidation test (η = 0.1 Pa·s) runs at half the contact Δt;
-//! stiffer pores need a smaller `run.timestep_fraction` (the energy guard stops a blow-up
-//! with a one-line error). An implicit coupling, (A + B (Δt/M) Bᵀ) p factorised once
-//! per mesh, would remove the bound.
+//! The pressure is implicit, but the fluid forces follow the velocities of the step (as in
+//! Yade): linearised, a damping F = −C v on all grains at once, stable for Δt ≤ 2/λ_max(M⁻¹C).
+//! Each new mesh finds λ_max by power iteration on this coupling's own map v ↦ F(v)
+//! (`explicit_limit`), and a Δt over 2/λ stops the step with a one-line error naming the factor
+//! by which `run.timestep_fraction` must fall (`Coupling::failure`; `probe_timestep` runs
+//! past it, for stability maps). Measured (`tests/fluid/pfv_explicit_limit.rs`): the bound is
+//! sharp to ±10 %. An implicit coupling, (A + B (Δt/M) Bᵀ) p factorised once per mesh, would
+//! remove it.
 
 use super::domain::BoxDomain;
+use super::explicit_limit::{
+    largest_damping_rate, start_vector, FIRST_ITERATIONS, WARM_ITERATIONS,
+};
 use super::geometry::Corner;
 use super::network::{Faces, Network, PoreKind};
 use super::permeability::mesh_network_with;
@@ -101,6 +106,49 @@ struct Mesh {
     volume_change: f64,
 }
 
+/// One evaluation of the fluid on mesh `m` with the vertices at `x` moving at `v`: the pores'
+/// volume rates into `dvdt`, the pressures into `p` (a compressible fluid reads the previous
+/// ones from it), the fluid force on each grain into `force` and on each wall into
+/// `wall_force`. Returns Σ_i dV_i/dt, m³/s.
+fn fluid_forces(
+    m: &mut Mesh,
+    x: &[V3],
+    v: &[V3],
+    dvdt: &mut [f64],
+    p: &mut [f64],
+    force: &mut [V3],
+    wall_force: &mut [V3; 6],
+) -> f64 {
+    let ng = m.net.n_grains;
+    let mut total = 0.0;
+    for (i, tet) in m.net.vertices.iter().enumerate() {
+        let corner = |k: u32| {
+            let k = k as usize;
+            if k < ng {
+                Corner::Grain { x: x[k], r: m.r[k] }
+            } else {
+                Corner::Wall {
+                    x: m.walls[k - ng],
+                    w: k - ng,
+                }
+            }
+        };
+        let vel = |k: u32| {
+            if (k as usize) < ng {
+                v[k as usize]
+            } else {
+                [0.0; 3]
+            }
+        };
+        let rate = tet_volume_rate(tet.map(corner), tet.map(vel), &m.planes);
+        dvdt[i] = rate;
+        total += rate;
+    }
+    m.solver.solve(&m.net, 0.0, 0.0, Some(dvdt), p);
+    m.net.forces(p, force, wall_force);
+    total
+}
+
 /// The PFV coupling of a wall cell.
 pub struct PfvCoupling {
     params: PfvParams,
@@ -120,6 +168,12 @@ pub struct PfvCoupling {
     stress: CouplingStress,
     /// Meshes built so far.
     pub meshes: u64,
+    /// The largest damping rate of the explicit coupling on the current mesh, 1/s, and its
+    /// eigenvector (M-normalised): the warm start of the next mesh's estimate.
+    damping_rate: f64,
+    mode: Vec<V3>,
+    /// Δt is probed past the bounds (`Coupling::probe_timesteps`): run over the limit.
+    probing: bool,
     /// Why the last step could not act (a mesh that could not be built): the step stops with
     /// it (`Coupling::failure`) rather than running on without the fluid's forces.
     failure: Option<String>,
@@ -147,6 +201,9 @@ impl PfvCoupling {
             wall_force: [[0.0; 3]; 6],
             stress: CouplingStress::default(),
             meshes: 0,
+            damping_rate: 0.0,
+            mode: Vec::new(),
+            probing: false,
             failure: None,
         }
     }
@@ -266,6 +323,56 @@ impl PfvCoupling {
         Some(p)
     }
 
+    /// λ_max of the explicit coupling on the current mesh (`explicit_limit`), from a fixed
+    /// start (`warm` false) or the last mesh's eigenvector; Err when Δt is over 2/λ_max.
+    /// Called once per mesh, after `gather`: about `FIRST_ITERATIONS` (first mesh) or
+    /// `WARM_ITERATIONS` evaluations of the fluid, against the thousands of steps a mesh lives.
+    fn check_explicit_limit(&mut self, w: &World, dt: f64, warm: bool) -> Result<(), String> {
+        let Some(m) = self.mesh.as_mut() else {
+            return Ok(());
+        };
+        let n = m.ids.len();
+        let local = &self.local_of;
+        let inv: Vec<f64> = m
+            .ids
+            .iter()
+            .map(|id| w.inv_mass[local[*id as usize] as usize])
+            .collect();
+        if !warm || self.mode.len() != n {
+            self.mode = (0..n).map(start_vector).collect();
+        }
+        let mut f = vec![[0.0; 3]; n];
+        let mut dvdt = vec![0.0; m.net.pores()];
+        let mut p = vec![0.0; m.net.pores()];
+        let mut wf = [[0.0; 3]; 6];
+        let x = &self.x;
+        let iterations = if warm {
+            WARM_ITERATIONS
+        } else {
+            FIRST_ITERATIONS
+        };
+        let rate = largest_damping_rate(&inv, &mut self.mode, &mut f, iterations, |v, f| {
+            p.iter_mut().for_each(|q| *q = 0.0);
+            fluid_forces(m, x, v, &mut dvdt, &mut p, f, &mut wf);
+        });
+        self.damping_rate = rate;
+        let limit = 2.0 / rate;
+        if dt > limit && !self.probing {
+            return Err(format!(
+                "pfv: Δt = {dt:.3e} s is over the explicit fluid coupling's stability limit 2/λ = {limit:.3e} s at t = {:.3e} s (λ = {rate:.3e} 1/s, the largest damping rate of the pore pressures on the grains): lower run.timestep_fraction by a factor of at least {:.2}",
+                w.time,
+                dt / limit
+            ));
+        }
+        Ok(())
+    }
+
+    /// The largest damping rate λ of the explicit coupling on the current mesh, 1/s (0 before
+    /// the first step): Δt must stay under 2/λ.
+    pub fn damping_rate(&self) -> f64 {
+        self.damping_rate
+    }
+
     /// Positions unwrapped onto the mesh and velocities of the mesh vertices; the largest
     /// displacement since the mesh, m.
     fn gather(&mut self, w: &World) -> f64 {
@@ -320,8 +427,13 @@ impl Coupling for PfvCoupling {
         self.failure.clone()
     }
 
+    fn probe_timesteps(&mut self) {
+        self.probing = true;
+    }
+
     fn add_loads(&mut self, w: &World, dt: f64, _measure: bool, loads: LoadsMut<'_>) {
-        if self.mesh.is_none() || self.dt != dt {
+        let cold = self.mesh.is_none() || self.dt != dt;
+        if cold {
             // The first step (or a new Δt: the storage depends on it). A packing the
             // triangulation refuses was refused at validation; a failure here stops the step
             // with its reason (`failure`), neither a panic nor a step without the fluid.
@@ -330,6 +442,7 @@ impl Coupling for PfvCoupling {
                 return;
             }
         }
+        let mut fresh = cold;
         let moved = self.gather(w);
         let strain = self
             .mesh
@@ -345,42 +458,26 @@ impl Coupling for PfvCoupling {
                 return;
             }
             self.gather(w);
+            fresh = true;
+        }
+        if fresh {
+            if let Err(e) = self.check_explicit_limit(w, dt, !cold) {
+                self.failure = Some(e);
+                return;
+            }
         }
         let Some(m) = self.mesh.as_mut() else {
             return;
         };
-        let ng = m.net.n_grains;
-        let mut total = 0.0;
-        for (i, tet) in m.net.vertices.iter().enumerate() {
-            let corner = |v: u32| {
-                let v = v as usize;
-                if v < ng {
-                    Corner::Grain {
-                        x: self.x[v],
-                        r: m.r[v],
-                    }
-                } else {
-                    Corner::Wall {
-                        x: m.walls[v - ng],
-                        w: v - ng,
-                    }
-                }
-            };
-            let vel = |v: u32| {
-                if (v as usize) < ng {
-                    self.v[v as usize]
-                } else {
-                    [0.0; 3]
-                }
-            };
-            let rate = tet_volume_rate(tet.map(corner), tet.map(vel), &m.planes);
-            self.dvdt[i] = rate;
-            total += rate;
-        }
-        m.volume_change += total * dt;
-        m.solver
-            .solve(&m.net, 0.0, 0.0, Some(&self.dvdt), &mut self.p);
-        m.net.forces(&self.p, &mut self.force, &mut self.wall_force);
+        m.volume_change += fluid_forces(
+            m,
+            &self.x,
+            &self.v,
+            &mut self.dvdt,
+            &mut self.p,
+            &mut self.force,
+            &mut self.wall_force,
+        ) * dt;
         for (g, id) in m.ids.iter().enumerate() {
             let l = self.local_of[*id as usize] as usize;
             let f = &mut loads.force[l];

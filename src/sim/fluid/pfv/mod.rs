@@ -9,7 +9,8 @@
 //! dissection of the pore graph), `solve` (faer sparse Cholesky, optional fluid storage;
 //! fluxes), `permeability` (a fixed packing's steady Darcy flow, timed), `volume_rate` (the
 //! exact rate of a pore's fluid volume from the particle velocities), `coupling` (PFV as a
-//! coupling of the step in the wall cell: moving grains, drained top, remeshing).
+//! coupling of the step in the wall cell: moving grains, drained top, remeshing),
+//! `explicit_limit` (the largest damping rate of the explicit coupling, by power iteration).
 //! Unlike Yade, no conductance is clamped against a dimensional estimate: every guard is
 //! dimensionless, so the same packing in mm or m gives the same permeability.
 //! May import: `base::vec3`, `base::params`, `state::world`, `step::coupling`, `rheocal_mesh`,
@@ -18,6 +19,7 @@
 pub mod clip;
 pub mod coupling;
 pub mod domain;
+pub mod explicit_limit;
 pub mod geometry;
 pub mod network;
 pub mod ordering;
