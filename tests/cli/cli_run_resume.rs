@@ -1,8 +1,8 @@
 //! `rheocal run --resume` through the binary (issue 8): a run on two threads killed with
 //! SIGKILL after its first checkpoint and resumed on one thread writes a summary (every number
 //! but the wall-clock timings), a time series, plots and — for a wall-shear cell — profiles
-//! bit-identical to the uninterrupted one-thread run's, for a dry periodic, a wall-shear and a
-//! lubricated scene; a truncated, bit-flipped, wrong-version, other-scene or missing
+//! bit-identical to the uninterrupted one-thread run's, for a dry periodic, a wall-shear, a
+//! lubricated and a PFV scene; a truncated, bit-flipped, wrong-version, other-scene or missing
 //! checkpoint is refused with one line and exit code 2, and the files in the folder are left
 //! as they were; a damaged newest checkpoint falls back to the previous one (one warning
 //! line), and a run that blows up keeps its last good checkpoint.
@@ -160,6 +160,32 @@ fn a_killed_lubricated_run_resumes_bit_for_bit() {
     );
     assert_eq!(s["lubricated"], Value::Bool(true));
     assert!(s["tau_lub_normal"].as_f64().unwrap() != 0.0);
+}
+
+/// The PFV wall cell of `examples/scenes/wall_shear_pfv.toml` cut to a strain of 0.3 with a
+/// checkpoint every 0.1: the pore mesh (rebuilt from the checkpoint's mesh-time positions),
+/// the pressures and the volume change since the mesh are state.
+fn pfv_scene() -> String {
+    let text = common::example_scene("wall_shear_pfv.toml");
+    let mut cut = text;
+    for (from, to) in [
+        ("strain = 2.0", "strain = 0.3"),
+        ("steady_strain = 1.0", "steady_strain = 0.15"),
+        (
+            "sample_strain = 0.02",
+            "sample_strain = 0.005\ncheckpoint_strain = 0.1",
+        ),
+    ] {
+        assert!(cut.contains(from), "the example scene changed: no {from:?}");
+        cut = cut.replace(from, to);
+    }
+    cut
+}
+
+#[test]
+fn a_killed_pfv_run_resumes_bit_for_bit() {
+    let s = killed_and_resumed("cli_run_resume_pfv", &pfv_scene(), &["timeseries.csv"]);
+    assert!(s["P_fluid"].as_f64().unwrap() != 0.0, "{s:#}");
 }
 
 /// Every file of `out`, name and bytes, sorted by name.
