@@ -18,13 +18,13 @@ pub type L3 = [[f64; LANES]; 3];
 
 /// Lane k of a lane-major vector.
 #[inline(always)]
-pub fn get3(a: &L3, k: usize) -> V3 {
+pub fn get3<const N: usize>(a: &[[f64; N]; 3], k: usize) -> V3 {
     [a[0][k], a[1][k], a[2][k]]
 }
 
 /// Put `v` into lane k of a lane-major vector.
 #[inline(always)]
-pub fn set3(a: &mut L3, k: usize, v: V3) {
+pub fn set3<const N: usize>(a: &mut [[f64; N]; 3], k: usize, v: V3) {
     a[0][k] = v[0];
     a[1][k] = v[1];
     a[2][k] = v[2];
@@ -70,6 +70,8 @@ pub fn ln(x: f64) -> f64 {
 /// Below this argument e^x − 1 is −1 to double precision (e^−64 ≈ 1.6e−28 ≪ 2^−53), and the
 /// reduction's 2^k stays a normal number: `exp_m1_nonpositive` clamps its argument here.
 pub const EXP_M1_FLOOR: f64 = -64.0;
+/// 2^52 + 1023: k + this holds the biased exponent k + 1023 in its low mantissa bits.
+const EXP_BIAS_MAGIC: f64 = 4_503_599_627_371_519.0;
 /// 1/ln 2.
 const INV_LN2: f64 = std::f64::consts::LOG2_E;
 /// 1/n! for n = 2..=13: the Taylor series of (e^r − 1 − r)/r² on |r| ≤ ln2/2 to 1.2e−17
@@ -103,7 +105,10 @@ pub fn exp_m1_nonpositive(x: f64) -> f64 {
         q = q.mul_add(r, *c);
     }
     let p = (r * r).mul_add(q, r);
-    let two_k = f64::from_bits(((k as i64 + 1023) as u64) << 52);
+    // 2^k from the bits of k + 2^52 + 1023 (whose low bits are k + 1023 ∈ [930, 1023]):
+    // the same bits as ((k as i64 + 1023) << 52), without a float-to-integer conversion
+    // (Rust's saturating one does not vectorise).
+    let two_k = f64::from_bits((k + EXP_BIAS_MAGIC).to_bits() << 52);
     two_k.mul_add(p, two_k - 1.0)
 }
 

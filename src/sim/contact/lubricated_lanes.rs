@@ -1,4 +1,4 @@
-//! Lubricated pairs in batches of `LANES`, laid out lane by lane (issue 22): the same law as
+//! Lubricated pairs in batches of `FILM_LANES`, laid out lane by lane (issue 22): the same law as
 //! `LubricatedNormal::respond` (Maxwell normal element, seed 000 eqs. 10–11) or the explicit
 //! dashpot, with the tangential force and the rolling and twisting torques of
 //! `Lubrication::respond_at_gap` (seed 000 eqs. 3–9), written as one branch-free loop over the
@@ -11,9 +11,19 @@
 
 use super::lubricated_pair::{LubricatedNormal, LubricationSums};
 use super::lubrication::{TangentialLubrication, ROLLING_LINEAR_COEF};
-use crate::sim::base::lanes::{exp_m1_nonpositive, get3, ln, set3, L1, L3, LANES};
+use crate::sim::base::lanes::{exp_m1_nonpositive, get3, ln, set3, LANES};
 use crate::sim::base::vec3::*;
 use std::f64::consts::PI;
+
+/// Pairs per batch of the film law: two vectors of `LANES`. The law is one long chain of
+/// dependent operations per lane (a square root, five divisions, two logarithms and an
+/// exponential's polynomial); two vectors give the core two independent chains to overlap
+/// (one vector left it waiting on latencies), and halve the batches' fixed costs.
+pub const FILM_LANES: usize = 2 * LANES;
+/// One f64 per film lane.
+pub type F1 = [f64; FILM_LANES];
+/// A vector per film lane (component, lane).
+pub type F3 = [[f64; FILM_LANES]; 3];
 
 /// One lubricated pair as the kernel hands it to a batch (n from j to i, velocities
 /// peculiar, as in `lubricated_pair::PairState`).
@@ -35,41 +45,49 @@ pub struct FilmInput {
 /// The inputs of a batch, lane-major.
 #[derive(Clone, Copy, Default)]
 pub struct FilmLanes {
-    l: L3,
-    r2: L1,
-    ri: L1,
-    rj: L1,
-    dv: L3,
-    wi: L3,
-    wj: L3,
-    xi: L3,
+    l: F3,
+    r2: F1,
+    ri: F1,
+    rj: F1,
+    dv: F3,
+    wi: F3,
+    wj: F3,
+    xi: F3,
 }
 
 impl FilmLanes {
     /// Put one pair into lane k.
     #[inline(always)]
     pub fn set(&mut self, k: usize, p: &FilmInput) {
-        self.set_geometry(k, p.l, p.r2, p.ri, p.rj);
-        self.set_motion(k, p.dv, p.wi, p.wj, p.xi);
+        self.set_branch(k, p.l, p.rj);
+        self.set_rest(k, p.r2, p.ri, p.dv, p.wi, p.wj, p.xi);
     }
 
-    /// Put a pair's geometry into lane k (the kernel stages every listed pair's this way and
-    /// keeps the lane only if the pair is inside the cut-off).
+    /// Put a pair's branch vector and second radius into lane k (the kernel stages every
+    /// listed pair's this way and keeps the lane only if the pair is inside the cut-off).
     #[inline(always)]
-    pub fn set_geometry(&mut self, k: usize, l: V3, r2: f64, ri: f64, rj: f64) {
+    pub fn set_branch(&mut self, k: usize, l: V3, rj: f64) {
         set3(&mut self.l, k, l);
-        self.r2[k] = r2;
-        self.ri[k] = ri;
         self.rj[k] = rj;
     }
 
-    /// Put a pair's motion and Maxwell force into lane k (gathered for the kept lanes only).
+    /// Put the rest of a pair into lane k: |l|², the first radius, the motion and the stored
+    /// Maxwell force (gathered for the kept lanes only).
     #[inline(always)]
-    pub fn set_motion(&mut self, k: usize, dv: V3, wi: V3, wj: V3, xi: V3) {
+    #[allow(clippy::too_many_arguments)]
+    pub fn set_rest(&mut self, k: usize, r2: f64, ri: f64, dv: V3, wi: V3, wj: V3, xi: V3) {
+        self.r2[k] = r2;
+        self.ri[k] = ri;
         set3(&mut self.dv, k, dv);
         set3(&mut self.wi, k, wi);
         set3(&mut self.wj, k, wj);
         set3(&mut self.xi, k, xi);
+    }
+
+    /// The branch vector staged in lane k, m.
+    #[inline(always)]
+    pub fn l(&self, k: usize) -> V3 {
+        get3(&self.l, k)
     }
 
     /// The radii of lane k's pair, m.
@@ -82,8 +100,8 @@ impl FilmLanes {
         self.rj[k]
     }
 
-    /// Fill lanes `from..LANES` with copies of lane 0 (a partial batch computes whole lanes;
-    /// the copies are discarded).
+    /// Fill lanes `from..FILM_LANES` with copies of lane 0 (a partial batch computes whole
+    /// lanes; the copies are discarded).
     #[inline(always)]
     pub fn pad(&mut self, from: usize) {
         let p = FilmInput {
@@ -96,7 +114,7 @@ impl FilmLanes {
             wj: get3(&self.wj, 0),
             xi: get3(&self.xi, 0),
         };
-        for k in from..LANES {
+        for k in from..FILM_LANES {
             self.set(k, &p);
         }
     }
@@ -108,10 +126,10 @@ impl FilmLanes {
 /// R_i·lever + roll and T_j = R_j·lever − roll.
 #[derive(Clone, Copy, Default)]
 pub struct FilmResponseLanes {
-    pub normal: L3,
-    pub force: L3,
-    pub lever: L3,
-    pub roll: L3,
+    pub normal: F3,
+    pub force: F3,
+    pub lever: F3,
+    pub roll: F3,
 }
 
 /// The batch's share of the film sums, kept per lane across the batches of one row chunk
@@ -121,11 +139,11 @@ pub struct FilmResponseLanes {
 /// k_step = ∂f/∂δ of the normal element over one step, and the pairs counted.
 #[derive(Clone, Copy, Default)]
 pub struct FilmSumLanes {
-    normal_fl: [[L1; 3]; 3],
-    shear_fl: [[L1; 3]; 3],
-    stiffness_yy: L1,
-    stiffness_iso: L1,
-    pairs: L1,
+    normal_fl: [[F1; 3]; 3],
+    shear_fl: [[F1; 3]; 3],
+    stiffness_yy: F1,
+    stiffness_iso: F1,
+    pairs: F1,
 }
 
 impl FilmSumLanes {
@@ -133,7 +151,7 @@ impl FilmSumLanes {
     /// Σ k_step |l|², pairs).
     pub fn reduce(&self, split: &mut LubricationSums) -> (f64, f64, f64) {
         let (mut yy, mut iso, mut pairs) = (0.0, 0.0, 0.0);
-        for k in 0..LANES {
+        for k in 0..FILM_LANES {
             for a in 0..3 {
                 for b in 0..3 {
                     split.normal_fl[a][b] += self.normal_fl[a][b][k];
@@ -209,7 +227,7 @@ pub fn respond_film_lanes<const MAXWELL: bool, const FULL: bool>(
     out: &mut FilmResponseLanes,
     sums: &mut FilmSumLanes,
 ) {
-    for k in 0..LANES {
+    for k in 0..FILM_LANES {
         // Kinematics at the mid-gap point (sheet §1.6, `PairState::kinematics`).
         let l = get3(&inp.l, k);
         let (ri, rj) = (inp.ri[k], inp.rj[k]);
@@ -351,7 +369,7 @@ mod tests {
         ] {
             let m = law(tangential, rolling, twisting);
             let c = FilmConstants::of(&m, dt);
-            for filled in [LANES, 5, 1] {
+            for filled in [FILM_LANES, 5, 1] {
                 let films: Vec<FilmInput> = (0..filled).map(|_| random_film(&mut rng)).collect();
                 let mut lanes = FilmLanes::default();
                 for (k, p) in films.iter().enumerate() {

@@ -15,9 +15,10 @@
 //! deferred reactions on j, `step::loads`), straight onto the step's coupling loads (no
 //! store of its own to clear and add). Pairs of
 //! this list reuse the contact list's arrays (what re-sorts and checkpoints carry), of which
-//! only `xi` is used: the Maxwell normal force as a vector f·n on i (its sign flips with the
-//! pair's orientation); the loads need no per-pair output (`force`, `lever` and `roll` stay
-//! zero). The history is carried across rebuilds and re-sorts keyed by the global particle
+//! only `xi` and `touching` are used: the Maxwell normal force as a vector f·n on i (its sign
+//! flips with the pair's orientation), and whether the pair was inside the cut-off at the
+//! last evaluation (`xi` is zero where it is not); the loads need no per-pair output
+//! (`force`, `lever` and `roll` stay zero). The history is carried across rebuilds and re-sorts keyed by the global particle
 //! ids (a sorted merge), so this stage never touches the contact list's own carry-over.
 //!
 //! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
@@ -152,6 +153,9 @@ impl LubricationStage {
     /// cut-off before the next build, `keeps`) and restore the saved Maxwell forces.
     pub fn build(&mut self, w: &World) {
         self.save_history(w);
+        // The history is carried here by global ids: the list's own carry-over (its touching
+        // pairs by local indices, stale after a re-sort of the world) must find nothing.
+        self.list.touching.fill(false);
         self.list.build(w);
         let keep_factor = 1.0 + 0.5 * self.law.lubrication.cutoff;
         let (pos, radius, images, margin) = (&w.pos, &w.radius, w.cell.images(), self.margin);
@@ -166,6 +170,7 @@ impl LubricationStage {
                 let (key, flip) = id_key(w.id[list.i[p] as usize], w.id[list.j[p] as usize]);
                 if let Ok(k) = self.carried.binary_search_by_key(&key, |c| c.key) {
                     list.xi[p] = self.carried[k].flipped(flip).xi;
+                    list.touching[p] = true;
                 }
             }
         }
@@ -362,6 +367,11 @@ impl Coupling for LubricationStage {
             .pairs
             .install(&mut self.list, local, inv_mass)
             .map_err(|m| format!("lubrication list: {m}"))?;
+        // A pair has a history exactly where its force is nonzero (what `save_history`
+        // carries too), whichever flags the record holds.
+        for (inside, xi) in self.list.touching.iter_mut().zip(&self.list.xi) {
+            *inside = *xi != [0.0; 3];
+        }
         self.totals = saved.totals;
         self.reach = None;
         Ok(())

@@ -1,19 +1,21 @@
 //! The kernel of the lubrication films (issue 22), shaped like the dry contact pass
 //! (`step::forces`): fixed row chunks (`step::row_chunks`), each walking its rows' listed
 //! pairs testing distances only, without a branch on the cut-off (`film_chunk`); each pair
-//! inside the cut-off waits in a batch of `LANES` where the lubricated law runs lane by lane
-//! (`contact::lubricated_lanes`), which also adds the batch's stress and stiffness sums to
-//! per-lane totals (all of Σ f ⊗ l on a measured step, its diagonal otherwise); the batch's
-//! Maxwell forces are then stored in the pairs' `xi` slots (the only per-pair state:
-//! checkpoints and re-sorts carry it) and its loads added in pair order to the chunk's row
-//! totals (the force and torque on i) and its deferred reactions (on j, scattered by
-//! `loads::ParticleLoads::scatter`). The lanes' sums are added in lane order at the chunk's
-//! end and the chunks' in chunk order: the same bits on any number of threads.
+//! inside the cut-off waits in a batch of `FILM_LANES` where the lubricated law runs lane by
+//! lane (`contact::lubricated_lanes`), which also adds the batch's stress and stiffness sums
+//! to per-lane totals (all of Σ f ⊗ l on a measured step, its diagonal otherwise); the
+//! batch's Maxwell forces are then stored in the pairs' `xi` slots (the per-pair state:
+//! checkpoints and re-sorts carry it; a pair's `touching` flag says it was inside the cut-off
+//! at the last evaluation, so that the walk reads and writes one byte per listed pair and
+//! clears the 24-byte force only of a pair that has just left) and its loads added in pair
+//! order to the chunk's row totals (the force and torque on i) and its deferred reactions (on
+//! j, scattered by `loads::ParticleLoads::scatter`). The lanes' sums are added in lane order
+//! at the chunk's end and the chunks' in chunk order: the same bits on any number of threads.
 
-use crate::sim::base::lanes::{get3, LANES};
+use crate::sim::base::lanes::get3;
 use crate::sim::base::vec3::*;
 use crate::sim::contact::lubricated_lanes::{
-    respond_film_lanes, FilmConstants, FilmLanes, FilmResponseLanes, FilmSumLanes,
+    respond_film_lanes, FilmConstants, FilmLanes, FilmResponseLanes, FilmSumLanes, FILM_LANES,
 };
 use crate::sim::contact::lubricated_pair::{LubricatedNormal, LubricationSums};
 use crate::sim::neighbour::PairsMut;
@@ -21,27 +23,28 @@ use crate::sim::state::world::World;
 use crate::sim::step::loads::Reaction;
 use crate::sim::step::row_chunks::RowLoads;
 
-/// What the kernel keeps of a pair while it waits in a batch: its local pair index, local
-/// row and second member (its geometry is already in the batch's lanes).
+/// What the kernel keeps of a pair while it waits in a batch: its local pair index and
+/// local row (its branch vector and second radius are already in the batch's lanes).
 #[derive(Clone, Copy, Default)]
 struct FilmMeta {
     q: u32,
     row: u32,
-    j: u32,
 }
 
 /// A batch of pairs waiting for the law: its lanes, their results and what the kernel keeps
-/// of each, and the lanes kept so far.
+/// of each (the count of lanes kept so far is a local of the walk, in a register).
 #[derive(Default)]
 struct Batch {
     lanes: FilmLanes,
     resp: FilmResponseLanes,
-    meta: [FilmMeta; LANES],
-    filled: usize,
+    meta: [FilmMeta; FILM_LANES],
 }
 
-/// The per-particle motion a batch gathers for its kept lanes.
+/// What a batch gathers for its kept lanes: the chunk's second members, the radii and the
+/// motion.
 struct Motion<'a> {
+    js: &'a [u32],
+    radius: &'a [f64],
     vel: &'a [V3],
     omega: &'a [V3],
     /// The chunk's first row (particle index of local row 0).
@@ -52,6 +55,9 @@ struct Motion<'a> {
 /// the list's spare capacity, one slot per pair of the chunk at most), and its sums per lane.
 struct FilmOut<'a> {
     xi: &'a mut [V3],
+    /// Whether each pair was inside the cut-off at the last evaluation (the list's
+    /// `touching` flags).
+    inside: &'a mut [bool],
     row_force: &'a mut [V3],
     row_torque: &'a mut [V3],
     spare: &'a mut [std::mem::MaybeUninit<Reaction>],
@@ -62,35 +68,40 @@ struct FilmOut<'a> {
 }
 
 impl FilmOut<'_> {
-    /// Gather the motion of the batch's kept lanes (their geometry is staged), run the law
-    /// and store the results in lane order (= pair order); the batch is then empty.
+    /// Gather the rest of the first `filled` lanes of the batch (their branch vectors are
+    /// staged), run the law and store the results in lane order (= pair order).
     #[inline(always)]
     fn drain<const MAXWELL: bool, const FULL: bool>(
         &mut self,
         c: &FilmConstants,
         batch: &mut Batch,
+        filled: usize,
         motion: &Motion<'_>,
         shear_rate: f64,
     ) {
-        let Batch {
-            lanes,
-            resp,
-            meta,
-            filled,
-        } = batch;
-        let filled = std::mem::take(filled);
-        let Motion { vel, omega, first } = *motion;
+        let Batch { lanes, resp, meta } = batch;
+        let Motion {
+            js,
+            radius,
+            vel,
+            omega,
+            first,
+        } = *motion;
+        let mut targets = [0u32; FILM_LANES];
         for (k, m) in meta.iter().enumerate().take(filled) {
-            let (i, j) = (first + m.row as usize, m.j as usize);
-            lanes.set_motion(
+            let (i, j) = (first + m.row as usize, js[m.q as usize] as usize);
+            targets[k] = j as u32;
+            lanes.set_rest(
                 k,
+                norm2(lanes.l(k)),
+                radius[i],
                 sub(vel[i], vel[j]),
                 omega[i],
                 omega[j],
                 self.xi[m.q as usize],
             );
         }
-        if filled < LANES {
+        if filled < FILM_LANES {
             lanes.pad(filled);
         }
         respond_film_lanes::<MAXWELL, FULL>(c, lanes, filled, shear_rate, resp, &mut self.sums);
@@ -106,22 +117,27 @@ impl FilmOut<'_> {
             let (ri, rj) = (lanes.ri(k), lanes.rj(k));
             self.row_force[row] = add(self.row_force[row], f);
             self.row_torque[row] = add(self.row_torque[row], axpy(roll, ri, lever));
+            let j = targets[k];
             self.spare[self.n_reactions].write(Reaction {
-                j: m.j,
+                j,
                 force: scale(f, -1.0),
                 torque: sub(scale(lever, rj), roll),
             });
             self.n_reactions += 1;
-            self.groups |= 1 << (m.j >> self.group_shift);
+            self.groups |= 1 << (j >> self.group_shift);
         }
     }
 }
 
-/// `v` if `keep`, else +0 in every component: bit masks, no branch.
-#[inline(always)]
-fn keep_if(v: V3, keep: bool) -> V3 {
-    let mask = (keep as u64).wrapping_neg();
-    v.map(|x| f64::from_bits(x.to_bits() & mask))
+/// Pairs that left the cut-off noted before their slots are zeroed (`forget`).
+const GONE: usize = 64;
+
+/// Zero the Maxwell force of the pairs `gone` (local indices): they left the cut-off.
+#[inline(never)]
+fn forget(xi: &mut [V3], gone: &[u32]) {
+    for &q in gone {
+        xi[q as usize] = [0.0; 3];
+    }
 }
 
 /// One row chunk of the film list (`MAXWELL`: the visco-elastic normal element, else the
@@ -158,20 +174,31 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     let list = &mut out.reactions.items;
     list.clear();
     list.reserve(pairs.len());
-    let PairsMut { j: js, xi, .. } = pairs;
+    let PairsMut {
+        j: js,
+        xi,
+        touching,
+        ..
+    } = pairs;
     let m = js.len();
-    assert!(xi.len() == m, "a Maxwell force per listed pair");
+    assert!(
+        xi.len() == m && touching.len() == m,
+        "a Maxwell force and a flag per listed pair"
+    );
     assert!(m <= u32::MAX as usize, "local pair indices fit in u32");
     let base = rows[out.first] as usize;
     let first = out.first;
     let n_rows = out.force.len();
     let motion = Motion {
+        js,
+        radius,
         vel: &w.vel,
         omega: &w.omega,
         first,
     };
     let mut o = FilmOut {
         xi,
+        inside: touching,
         row_force: out.force,
         row_torque: out.torque,
         spare: list.spare_capacity_mut(),
@@ -181,6 +208,8 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
         sums: FilmSumLanes::default(),
     };
     let mut batch = Batch::default();
+    let mut filled = 0usize;
+    let (mut gone, mut n_gone) = ([0u32; GONE], 0usize);
     let shear_rate = w.shear_rate;
     for row in 0..n_rows {
         let i = first + row;
@@ -200,25 +229,36 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
             let rj = unsafe { *radius.get_unchecked(j) };
             let reach = (ri + rj) * reach_factor;
             let inside = r2 < reach * reach;
-            let k = batch.filled;
-            batch.lanes.set_geometry(k, l, r2, ri, rj);
+            let k = filled;
+            batch.lanes.set_branch(k, l, rj);
             batch.meta[k] = FilmMeta {
                 q: q as u32,
                 row: row as u32,
-                j: j as u32,
             };
-            // Outside the cut-off the film has no history: its slot is zeroed, by a mask and
-            // a store rather than a branch (a kept pair's slot is rewritten by the batch).
-            o.xi[q] = keep_if(o.xi[q], inside);
-            batch.filled += inside as usize;
-            if batch.filled == LANES {
-                o.drain::<MAXWELL, FULL>(&c, &mut batch, &motion, shear_rate);
+            // Outside the cut-off the film has no history: a pair that has just left is noted
+            // (its index always written, the count advanced only for it: no branch on the
+            // flags, which the compiler would turn into one on `inside`) and its slot zeroed
+            // when the note fills or the chunk ends; a kept pair's slot is rewritten by the
+            // batch. Invariant: `xi` is zero wherever `touching` is false after a step.
+            let was_inside = o.inside[q];
+            o.inside[q] = inside;
+            gone[n_gone] = q as u32;
+            n_gone += (was_inside & !inside) as usize;
+            if n_gone == GONE {
+                forget(o.xi, &gone);
+                n_gone = 0;
+            }
+            filled += inside as usize;
+            if filled == FILM_LANES {
+                o.drain::<MAXWELL, FULL>(&c, &mut batch, filled, &motion, shear_rate);
+                filled = 0;
             }
         }
     }
-    if batch.filled > 0 {
-        o.drain::<MAXWELL, FULL>(&c, &mut batch, &motion, shear_rate);
+    if filled > 0 {
+        o.drain::<MAXWELL, FULL>(&c, &mut batch, filled, &motion, shear_rate);
     }
+    forget(o.xi, &gone[..n_gone]);
     let n_reactions = o.n_reactions;
     let (groups, lane_sums) = (o.groups, o.sums);
     // SAFETY: the first n_reactions slots of the spare capacity were written above.
