@@ -288,12 +288,29 @@ pub fn plan(cfg: &SceneConfig, r: &Resolved, ts: &Timestep) -> Plan {
                 f.density,
                 if st < MIXED_NUMBER_VISCOUS_WEIGHT { "viscous regime, St < 2" } else { "grain inertia dominates, St ≥ 2" },
                 iv.map(|x| format!(", Iv = η_f γ̇/P = {x:.3e}")).unwrap_or_default(),
-                if cfg.lubrication.is_some() { "lubrication forces on" } else { "no fluid force on the grains (no [lubrication])" }
+                match (cfg.lubrication.is_some(), cfg.pfv.is_some()) {
+                    (true, true) => "lubrication forces and the pore pressure (PFV) on",
+                    (true, false) => "lubrication forces on",
+                    (false, true) => "the pore pressure (PFV) on the grains, no lubrication",
+                    (false, false) => "no fluid force on the grains (no [lubrication])",
+                }
             )
         }
     };
     let bond_number = pressure.and_then(|pr| super::bond::bond_number(p, pr));
     let mut physics = vec![medium];
+    if let (Some(pfv), crate::sim::CellKind::WallShear(wp)) = (
+        p.suspension.as_ref().and_then(|s| s.pfv.as_ref()),
+        &p.cell.kind,
+    ) {
+        physics.push(super::pfv_plan::moving_pfv_physics(
+            pfv.viscosity,
+            planned_rate,
+            pressure,
+            wp.gap,
+            d,
+        ));
+    }
     match (&p.contact.cohesion, bond_number) {
         (None, _) => {}
         (Some(_), Some(bo)) => physics.push(format!(

@@ -483,6 +483,9 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         );
     }
     let pfv = super::pfv::moving_pfv(cfg.pfv.as_ref(), walled, fluid.as_ref(), &particles)?;
+    if pfv.is_some() {
+        warnings.push(super::pfv::SHEARED_WALL_CELL_BIAS.into());
+    }
     let fluid_forces = match (lubrication.is_some(), drag.is_some(), pfv.is_some()) {
         (true, _, _) => Some("lubrication"),
         (false, true, _) => Some("fluid.drag"),
