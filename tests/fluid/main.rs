@@ -11,6 +11,7 @@ mod lubrication_methods;
 mod lubrication_squeeze;
 mod pfv;
 mod pfv_consolidation;
+mod pfv_periodic;
 mod stokes_drag;
 mod suspension_boyer_fit;
 mod suspension_dilatancy;

@@ -2,7 +2,9 @@
 //! (`rheocal permeability`): radii uniform in d/2·(1 ± polydispersity), centres drawn
 //! uniformly, then overlaps relaxed away by repeated pairwise separation (a soft-sphere
 //! energy descent) inside the walls, and finally every radius scaled down by the largest
-//! remaining overlap so no two spheres overlap. Deterministic for a seed.
+//! remaining overlap so no two spheres overlap. Deterministic for a seed. `periodic_packing`
+//! is the same in a periodic cell (no walls: pairs by the minimum image, centres wrapped),
+//! for the periodic pore network's tests (`fluid::pfv::periodic_network`).
 
 use crate::sim::base::rng::Rng;
 
@@ -21,6 +23,30 @@ pub fn box_packing(
     hi: [f64; 3],
     seed: u64,
 ) -> (Vec<[f64; 3]>, Vec<f64>) {
+    relaxed(n, phi, polydispersity, lo, hi, seed, false)
+}
+
+/// As `box_packing` in the periodic cell `[0, l)`: no wall, so no layering at the faces.
+pub fn periodic_packing(
+    n: usize,
+    phi: f64,
+    polydispersity: f64,
+    l: [f64; 3],
+    seed: u64,
+) -> (Vec<[f64; 3]>, Vec<f64>) {
+    relaxed(n, phi, polydispersity, [0.0; 3], l, seed, true)
+}
+
+/// The packing of `box_packing` (`periodic`: in the periodic cell lo..hi).
+fn relaxed(
+    n: usize,
+    phi: f64,
+    polydispersity: f64,
+    lo: [f64; 3],
+    hi: [f64; 3],
+    seed: u64,
+    periodic: bool,
+) -> (Vec<[f64; 3]>, Vec<f64>) {
     let mut rng = Rng::new(seed);
     let size = [0, 1, 2].map(|a| hi[a] - lo[a]);
     let vol = size[0] * size[1] * size[2];
@@ -35,11 +61,28 @@ pub fn box_packing(
     r.iter_mut().for_each(|r| *r *= s);
     let mut x: Vec<[f64; 3]> = r
         .iter()
-        .map(|ri| [0, 1, 2].map(|a| lo[a] + ri + (size[a] - 2.0 * ri) * rng.uniform()))
+        .map(|ri| {
+            let gap = if periodic { 0.0 } else { *ri };
+            [0, 1, 2].map(|a| lo[a] + gap + (size[a] - 2.0 * gap) * rng.uniform())
+        })
         .collect();
+    // The branch vector of a pair (the nearest image when periodic).
+    let branch = |a: &[f64; 3], b: &[f64; 3]| {
+        [0, 1, 2].map(|k| {
+            let d = b[k] - a[k];
+            if periodic {
+                d - (d / size[k]).round() * size[k]
+            } else {
+                d
+            }
+        })
+    };
     let rmax = r.iter().cloned().fold(0.0, f64::max);
     let cell = 2.0 * rmax;
-    let nc = size.map(|s| ((s / cell).floor() as usize).max(1));
+    let mut nc = size.map(|s| ((s / cell).floor() as usize).max(1));
+    if periodic && nc.iter().any(|&c| c < 3) {
+        nc = [1; 3]; // fewer than three bins would meet a neighbour bin twice
+    }
     let mut bins: Vec<Vec<u32>> = vec![Vec::new(); nc[0] * nc[1] * nc[2]];
     let bin_of = |p: &[f64; 3]| -> [usize; 3] {
         [0, 1, 2].map(|a| (((p[a] - lo[a]) / size[a] * nc[a] as f64) as usize).min(nc[a] - 1))
@@ -53,12 +96,16 @@ pub fn box_packing(
         }
         shift.iter_mut().for_each(|s| *s = [0.0; 3]);
         let mut worst: f64 = 0.0;
+        let reach = if nc == [1; 3] { 0i64 } else { 1 };
         for i in 0..n {
             let b = bin_of(&x[i]);
-            for dz in -1i64..=1 {
-                for dy in -1i64..=1 {
-                    for dx in -1i64..=1 {
-                        let c = [b[0] as i64 + dx, b[1] as i64 + dy, b[2] as i64 + dz];
+            for dz in -reach..=reach {
+                for dy in -reach..=reach {
+                    for dx in -reach..=reach {
+                        let mut c = [b[0] as i64 + dx, b[1] as i64 + dy, b[2] as i64 + dz];
+                        if periodic {
+                            c = [0, 1, 2].map(|a| c[a].rem_euclid(nc[a] as i64));
+                        }
                         if (0..3).any(|a| c[a] < 0 || c[a] >= nc[a] as i64) {
                             continue;
                         }
@@ -68,7 +115,7 @@ pub fn box_packing(
                             if j <= i {
                                 continue;
                             }
-                            let dv = [0, 1, 2].map(|a| x[j][a] - x[i][a]);
+                            let dv = branch(&x[i], &x[j]);
                             let d = (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]).sqrt();
                             let overlap = r[i] + r[j] - d;
                             if overlap > 0.0 && d > 0.0 {
@@ -86,7 +133,11 @@ pub fn box_packing(
         }
         for i in 0..n {
             for a in 0..3 {
-                x[i][a] = (x[i][a] + shift[i][a]).clamp(lo[a] + r[i], hi[a] - r[i]);
+                x[i][a] = if periodic {
+                    (x[i][a] + shift[i][a] - lo[a]).rem_euclid(size[a]) + lo[a]
+                } else {
+                    (x[i][a] + shift[i][a]).clamp(lo[a] + r[i], hi[a] - r[i])
+                };
             }
         }
         if worst < OVERLAP_GOAL {
@@ -97,7 +148,7 @@ pub fn box_packing(
     let mut ratio: f64 = 1.0;
     for i in 0..n {
         for j in i + 1..n {
-            let dv = [0, 1, 2].map(|a| x[j][a] - x[i][a]);
+            let dv = branch(&x[i], &x[j]);
             let d2 = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
             let s = r[i] + r[j];
             if d2 < s * s {
@@ -133,5 +184,32 @@ mod tests {
             }
         }
         assert_eq!(box_packing(300, 0.5, 0.2, lo, hi, 3), (x, r));
+    }
+
+    #[test]
+    fn the_periodic_packing_has_no_overlap_across_the_faces() {
+        let l = [1.0, 1.2, 0.9];
+        let (x, r) = periodic_packing(300, 0.5, 0.2, l, 3);
+        let solid: f64 = r
+            .iter()
+            .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+            .sum();
+        let phi = solid / 1.08;
+        assert!(phi > 0.49 && phi <= 0.5, "phi {phi}");
+        let mut touching_a_face = 0;
+        for i in 0..x.len() {
+            touching_a_face += (0..3).any(|a| x[i][a] < r[i] || x[i][a] > l[a] - r[i]) as usize;
+            for j in i + 1..x.len() {
+                let d2: f64 = (0..3)
+                    .map(|a| {
+                        let d = x[i][a] - x[j][a];
+                        (d - (d / l[a]).round() * l[a]).powi(2)
+                    })
+                    .sum();
+                assert!(d2.sqrt() >= (r[i] + r[j]) * (1.0 - 1e-12));
+            }
+        }
+        // No wall: grains straddle the faces as often as anywhere.
+        assert!(touching_a_face > 50, "{touching_a_face}");
     }
 }

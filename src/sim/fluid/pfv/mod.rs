@@ -21,6 +21,8 @@ pub mod domain;
 pub mod geometry;
 pub mod network;
 pub mod ordering;
+pub mod periodic_flow;
+pub mod periodic_network;
 pub mod permeability;
 pub mod solve;
 pub mod volume_rate;
