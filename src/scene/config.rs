@@ -51,7 +51,8 @@ pub struct SceneConfig {
     /// Optional: what the run writes besides its summary (particle snapshots).
     #[serde(default)]
     pub output: Option<OutputConfig>,
-    /// Optional: PFV pore-pressure coupling (`scene::pfv`; fixed packings only for now).
+    /// Optional: PFV pore-pressure coupling (`scene::pfv`: fixed packings, the wall cell, the
+    /// periodic cell).
     #[serde(default)]
     pub pfv: Option<PfvConfig>,
     /// Optional: the 1-D fluid column of a bed (`scene::bed`).

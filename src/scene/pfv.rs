@@ -66,7 +66,8 @@ pub const FIXED_NOT_RUN: &str =
     "a fixed packing (particles.from_file) has no run; use `rheocal permeability SCENE --axis x|y|z`";
 
 /// `[pfv]` in a scene of moving grains outside the wall cell.
-pub const MOVING_PFV: &str = "pfv: moving grains take the coupling in cell.kind = \"wall-shear\" only (the box between its walls; not yet the periodic cell)";
+pub const MOVING_PFV: &str =
+    "pfv: moving grains take the coupling in cell.kind = \"wall-shear\" or \"periodic-shear\" only";
 
 /// Default `pfv.remesh_volumetric_strain`: Yade's `defTolerance`.
 pub const DEFAULT_REMESH_VOLUMETRIC_STRAIN: f64 = 0.05;
@@ -74,21 +75,27 @@ pub const DEFAULT_REMESH_VOLUMETRIC_STRAIN: f64 = 0.05;
 /// shape (and so its conductance and force vectors, frozen between meshes) close to the mesh's.
 pub const DEFAULT_REMESH_DISPLACEMENT: f64 = 0.1;
 
-/// The PFV coupling of a scene of moving grains: `[pfv]` in a wall cell with `[fluid]`; the
-/// drained top and no-flux sides are the cell's own, so `pressure_drop` and `axis` (a fixed
-/// packing's flow) are refused.
+/// The PFV coupling of a scene of moving grains: `[pfv]` with `[fluid]` in a wall cell (the
+/// drained top and no-flux sides are the cell's own) or in the periodic cell (one pinned
+/// pore, `fluid::pfv::periodic_coupling`); `pressure_drop` and `axis` (a fixed packing's
+/// flow) are refused in both; any other cell kind (a bed) is refused.
 pub fn moving_pfv(
     p: Option<&PfvConfig>,
     walled: bool,
+    periodic: bool,
     fluid: Option<&super::suspension::FluidParams>,
     particles: &crate::sim::base::params::ParticleParams,
 ) -> Result<Option<crate::sim::base::params::PfvParams>, String> {
     let Some(p) = p else { return Ok(None) };
-    if !walled {
+    if !walled && !periodic {
         return Err(MOVING_PFV.into());
     }
     if p.pressure_drop.is_some() || p.axis.is_some() {
-        return Err("pfv.pressure_drop and pfv.axis are for fixed packings; a wall cell's fluid drains at its top (p = 0) through no-flux sides".into());
+        return Err(if walled {
+            "pfv.pressure_drop and pfv.axis are for fixed packings; a wall cell's fluid drains at its top (p = 0) through no-flux sides".into()
+        } else {
+            "pfv.pressure_drop and pfv.axis are for fixed packings; the periodic cell's fluid drains through one pinned pore (p = 0), or is held by pfv.fluid_bulk_modulus".into()
+        });
     }
     let Some(f) = fluid else {
         return Err("pfv needs [fluid] with its viscosity".into());

@@ -482,7 +482,14 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
             "fluid.drag: runs only in cell.kind = \"periodic-shear\" (the drag is relative to the imposed affine flow)".into(),
         );
     }
-    let pfv = super::pfv::moving_pfv(cfg.pfv.as_ref(), walled, fluid.as_ref(), &particles)?;
+    let periodic = cfg.cell.kind == CellKindName::PeriodicShear;
+    let pfv = super::pfv::moving_pfv(
+        cfg.pfv.as_ref(),
+        walled,
+        periodic,
+        fluid.as_ref(),
+        &particles,
+    )?;
     let fluid_forces = match (lubrication.is_some(), drag.is_some(), pfv.is_some()) {
         (true, _, _) => Some("lubrication"),
         (false, true, _) => Some("fluid.drag"),

@@ -12,6 +12,7 @@ mod lubrication_squeeze;
 mod pfv;
 mod pfv_consolidation;
 mod pfv_periodic;
+mod pfv_periodic_shear;
 mod stokes_drag;
 mod suspension_boyer_fit;
 mod suspension_dilatancy;

@@ -235,3 +235,48 @@ fn a_box_packing_made_periodic_is_more_permeable_than_in_its_box() {
     );
     assert!(per.k > boxed.k && per.k < 4.0 * boxed.k);
 }
+
+/// The prepared packing of `examples/scenes/NAME`, sheared for `steps` steps at the scene's
+/// rate.
+fn sheared_example(name: &str, steps: u64) -> rheocal::sim::engine::simulation::Simulation {
+    use rheocal::sim::engine::simulation::Simulation;
+    let text = crate::common::example_scene(name);
+    let s = rheocal::scene::parse(&text, name, std::path::Path::new(".")).expect("scene");
+    let mut sim = Simulation::new(s.params()).expect("simulation");
+    sim.prepare().expect("prepare");
+    sim.world_mut().shear_rate = s.params().control.shear_rate;
+    sim.run_steps(steps).expect("steps");
+    sim
+}
+
+#[test]
+fn the_a_priori_damping_bound_covers_the_measured_rate() {
+    // Δt is set before the packing exists from DAMPING_OVER_DRAG × the Kozeny–Carman drag
+    // rate at random close packing; the mesh of the prepared, sheared packing measures the
+    // fluid forces' true largest damping rate, which must stay below it.
+    use rheocal::sim::fluid::pfv::periodic_coupling::PeriodicPfvCoupling;
+    use rheocal::sim::step::coupling::Coupling;
+    let sim = sheared_example("shear_suspension_pfv.toml", 20);
+    assert!(sim.coupling_names().contains(&"pfv"));
+    let c = sim
+        .coupling("pfv")
+        .and_then(|c| c.as_any())
+        .and_then(|a| a.downcast_ref::<PeriodicPfvCoupling>())
+        .expect("the periodic pfv coupling");
+    let (measured, bound) = (c.damping_rate(), c.explicit_rate(sim.world()));
+    eprintln!(
+        "damping rate measured {measured:.4e} 1/s, a-priori {bound:.4e} 1/s (ratio {:.2}), \
+         φ = {:.4}, ghost layer {:.2} d, {} pores, Δt = {:.4e} s",
+        bound / measured,
+        sim.world().solid_fraction(),
+        c.ghost_layer_diameters(),
+        c.pores(),
+        sim.timestep()
+    );
+    assert!(measured > 0.0 && measured < bound);
+    assert!(2.0 / measured > sim.timestep());
+    // The fluid carries no mean pressure and no net force.
+    assert!(
+        c.mean_pressure().abs() < 1e-9 * c.pressures().iter().map(|p| p.abs()).fold(0.0, f64::max)
+    );
+}

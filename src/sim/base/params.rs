@@ -57,7 +57,9 @@ pub struct SuspensionParams {
 
 /// The PFV coupling of a wall cell (`fluid::pfv::coupling`): the pore network of the grains
 /// and wall particles in the box between the cell's x and z faces (no-flux) and below and
-/// above the particles (no-flux bottom, drained top at p = 0).
+/// above the particles (no-flux bottom, drained top at p = 0); in the periodic cell
+/// (`fluid::pfv::periodic_coupling`) the network of the grains and their images, drained
+/// through one pinned pore.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PfvParams {
     /// Fluid viscosity η, Pa·s.

@@ -7,7 +7,8 @@
 //! `stokes_drag` (the one-body drag relative to the affine flow), the 1-D fluid column of a
 //! bed (`column_voidage` the kernel, `column_solve` the fluid, `column_drag` the coupling;
 //! registered first when a bed has `[fluid]`); `pfv` (the pore network, its solve and the PFV
-//! coupling of the wall cell, registered last). May import: the engine's lower parts (`vec3`,
+//! coupling — of the wall cell, or the periodic one's in the Lees–Edwards cell — registered
+//! last). May import: the engine's lower parts (`vec3`,
 //! `params`, `world`, `cell`, `neighbour`, `contact`, `integrate::gather`, `coupling`,
 //! `saved_pairs`); never the step's pipeline, the cell kinds or the run.
 
@@ -61,7 +62,16 @@ pub fn couplings_for(
         out.push(Box::new(StokesDragCoupling { drag, density }));
     }
     if let Some(pfv) = s.pfv {
-        out.push(Box::new(pfv::coupling::PfvCoupling::new(pfv)));
+        if matches!(
+            params.cell.kind,
+            crate::sim::base::params::CellKind::PeriodicShear
+        ) {
+            out.push(Box::new(pfv::periodic_coupling::PeriodicPfvCoupling::new(
+                pfv, density,
+            )));
+        } else {
+            out.push(Box::new(pfv::coupling::PfvCoupling::new(pfv)));
+        }
     }
     Ok(out)
 }

@@ -45,9 +45,13 @@ use super::geometry::Corner;
 use super::network::{Faces, Network, PoreKind};
 use super::permeability::mesh_network_with;
 use super::solve::PressureSolver;
+use super::tracking::{
+    carry_pressures, index_ids, load_mesh, save_mesh, unwrap_onto, update_mesh, PoreGrains,
+    Remeshing,
+};
 use super::volume_rate::tet_volume_rate;
 use crate::sim::base::params::PfvParams;
-use crate::sim::base::vec3::{norm2, sub, V3};
+use crate::sim::base::vec3::V3;
 use crate::sim::state::world::World;
 use crate::sim::step::coupling::{Coupling, CouplingStress, LoadsMut};
 
@@ -225,45 +229,20 @@ impl PfvCoupling {
     fn carry_pressures(&self, new: &Mesh) -> Option<Vec<f64>> {
         let old = self.mesh.as_ref()?;
         self.params.fluid_bulk_modulus?;
-        let ng = old.net.n_grains;
-        // Per global id: Σ p V and Σ V of the old pores at it.
-        let n_ids = old
-            .ids
-            .iter()
-            .chain(&new.ids)
-            .max()
-            .map_or(0, |m| *m as usize + 1);
-        let (mut pv, mut vv) = (vec![0.0; n_ids], vec![0.0; n_ids]);
-        for (i, tet) in old.net.vertices.iter().enumerate() {
-            let vol = old.net.fluid_volume[i].max(0.0);
-            for &g in tet.iter().filter(|&&g| (g as usize) < ng) {
-                let id = old.ids[g as usize] as usize;
-                pv[id] += self.p[i] * vol;
-                vv[id] += vol;
-            }
-        }
-        let ng = new.net.n_grains;
-        let p = new
-            .net
-            .vertices
-            .iter()
-            .map(|tet| {
-                let (mut s, mut k) = (0.0, 0.0);
-                for &g in tet.iter().filter(|&&g| (g as usize) < ng) {
-                    let id = new.ids[g as usize] as usize;
-                    if vv[id] > 0.0 {
-                        s += pv[id] / vv[id];
-                        k += 1.0;
-                    }
-                }
-                if k > 0.0 {
-                    s / k
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        Some(p)
+        Some(carry_pressures(
+            &PoreGrains {
+                ids: &old.ids,
+                vertices: &old.net.vertices,
+                n_grains: old.net.n_grains,
+            },
+            &old.net.fluid_volume,
+            &self.p,
+            &PoreGrains {
+                ids: &new.ids,
+                vertices: &new.net.vertices,
+                n_grains: new.net.n_grains,
+            },
+        ))
     }
 
     /// Positions unwrapped onto the mesh and velocities of the mesh vertices; the largest
@@ -272,22 +251,8 @@ impl PfvCoupling {
         let Some(m) = self.mesh.as_ref() else {
             return 0.0;
         };
-        let n_ids = w.id.iter().max().map_or(0, |m| *m as usize + 1);
-        if self.local_of.len() < n_ids {
-            self.local_of.resize(n_ids, 0);
-        }
-        for (l, id) in w.id.iter().enumerate() {
-            self.local_of[*id as usize] = l as u32;
-        }
-        let mut max2: f64 = 0.0;
-        for (g, id) in m.ids.iter().enumerate() {
-            let l = self.local_of[*id as usize] as usize;
-            let d = w.cell.min_image(sub(w.pos[l], m.x0[g]));
-            max2 = max2.max(norm2(d));
-            self.x[g] = [m.x0[g][0] + d[0], m.x0[g][1] + d[1], m.x0[g][2] + d[2]];
-            self.v[g] = w.vel[l];
-        }
-        max2.sqrt()
+        index_ids(w, &mut self.local_of);
+        unwrap_onto(w, &m.ids, &m.x0, &self.local_of, &mut self.x, &mut self.v)
     }
 
     /// The pore pressures of the last step, Pa (one per pore), and each pore's fluid volume
@@ -311,6 +276,26 @@ impl PfvCoupling {
     }
 }
 
+impl Remeshing for PfvCoupling {
+    fn has_mesh_for(&self, dt: f64) -> bool {
+        self.mesh.is_some() && self.dt == dt
+    }
+    fn remesh(&mut self, w: &World, dt: f64) -> Result<(), String> {
+        PfvCoupling::remesh(self, w, dt)
+    }
+    fn gather(&mut self, w: &World) -> f64 {
+        PfvCoupling::gather(self, w)
+    }
+    fn volumetric_strain(&self, _w: &World) -> f64 {
+        self.mesh
+            .as_ref()
+            .map_or(0.0, |m| (m.volume_change / m.domain.volume()).abs())
+    }
+    fn params(&self) -> &PfvParams {
+        &self.params
+    }
+}
+
 impl Coupling for PfvCoupling {
     fn name(&self) -> &'static str {
         "pfv"
@@ -321,30 +306,9 @@ impl Coupling for PfvCoupling {
     }
 
     fn add_loads(&mut self, w: &World, dt: f64, _measure: bool, loads: LoadsMut<'_>) {
-        if self.mesh.is_none() || self.dt != dt {
-            // The first step (or a new Δt: the storage depends on it). A packing the
-            // triangulation refuses was refused at validation; a failure here stops the step
-            // with its reason (`failure`), neither a panic nor a step without the fluid.
-            if let Err(e) = self.remesh(w, dt) {
-                self.failure = Some(format!("pfv: no pore mesh at t = {:e} s: {e}", w.time));
-                return;
-            }
-        }
-        let moved = self.gather(w);
-        let strain = self
-            .mesh
-            .as_ref()
-            .map_or(0.0, |m| (m.volume_change / m.domain.volume()).abs());
-        if moved > self.params.remesh_displacement || strain > self.params.remesh_volumetric_strain
-        {
-            if let Err(e) = self.remesh(w, dt) {
-                self.failure = Some(format!(
-                    "pfv: the pore mesh could not be rebuilt at t = {:e} s: {e}",
-                    w.time
-                ));
-                return;
-            }
-            self.gather(w);
+        if let Err(e) = update_mesh(self, w, dt) {
+            self.failure = Some(e);
+            return;
         }
         let Some(m) = self.mesh.as_mut() else {
             return;
@@ -416,30 +380,14 @@ impl Coupling for PfvCoupling {
     }
 
     fn save(&self, _w: &World) -> Vec<u8> {
-        let mut out = Vec::new();
         let Some(m) = self.mesh.as_ref() else {
-            return out;
+            return Vec::new();
         };
-        let mut put = |x: f64| out.extend_from_slice(&x.to_le_bytes());
-        put(m.ids.len() as f64);
-        put(self.p.len() as f64);
-        put(self.dt);
-        put(m.volume_change);
+        let mut head = vec![self.dt, m.volume_change];
         for a in 0..3 {
-            put(m.domain.lo[a]);
-            put(m.domain.hi[a]);
+            head.extend([m.domain.lo[a], m.domain.hi[a]]);
         }
-        for g in 0..m.ids.len() {
-            put(m.ids[g] as f64);
-            put(m.r[g]);
-            for a in 0..3 {
-                put(m.x0[g][a]);
-            }
-        }
-        for p in &self.p {
-            put(*p);
-        }
-        out
+        save_mesh(&head, &m.ids, &m.r, &m.x0, &self.p)
     }
 
     fn restore(&mut self, bytes: &[u8], _local: &[u32], _inv_mass: &[f64]) -> Result<(), String> {
@@ -447,38 +395,24 @@ impl Coupling for PfvCoupling {
             self.mesh = None; // saved before the first step: meshed at the next one
             return Ok(());
         }
-        let vals: Vec<f64> = bytes
-            .chunks_exact(8)
-            .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
-            .collect();
-        let bad = || format!("pfv checkpoint of {} bytes is not a PFV mesh", bytes.len());
-        if vals.len() < 10 || bytes.len() % 8 != 0 {
-            return Err(bad());
-        }
-        let (n, np) = (vals[0] as usize, vals[1] as usize);
-        if vals.len() != 10 + 5 * n + np {
-            return Err(bad());
-        }
-        let dt = vals[2];
+        let s = load_mesh(bytes, 8, "a PFV mesh")?;
+        let (dt, h) = (s.head[0], &s.head);
         let domain = BoxDomain {
-            lo: [vals[4], vals[6], vals[8]],
-            hi: [vals[5], vals[7], vals[9]],
+            lo: [h[2], h[4], h[6]],
+            hi: [h[3], h[5], h[7]],
         };
-        let body = &vals[10..10 + 5 * n];
-        let ids = body.chunks_exact(5).map(|c| c[0] as u32).collect();
-        let r = body.chunks_exact(5).map(|c| c[1]).collect();
-        let x0: Vec<V3> = body.chunks_exact(5).map(|c| [c[2], c[3], c[4]]).collect();
-        let mut mesh = self.mesh_of(ids, x0, r, domain, dt)?;
+        let (n, np) = (s.ids.len(), s.p.len());
+        let mut mesh = self.mesh_of(s.ids, s.x0, s.r, domain, dt)?;
         if mesh.net.pores() != np {
             return Err("pfv checkpoint: the rebuilt mesh has another pore count".into());
         }
-        mesh.volume_change = vals[3];
+        mesh.volume_change = h[1];
         self.dt = dt;
         self.x = mesh.x0.clone();
         self.v = vec![[0.0; 3]; n];
         self.dvdt = vec![0.0; np];
         self.force = vec![[0.0; 3]; n];
-        self.p = vals[10 + 5 * n..].to_vec();
+        self.p = s.p;
         self.mesh = Some(mesh);
         Ok(())
     }

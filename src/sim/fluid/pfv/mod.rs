@@ -9,7 +9,12 @@
 //! dissection of the pore graph), `solve` (faer sparse Cholesky, optional fluid storage;
 //! fluxes), `permeability` (a fixed packing's steady Darcy flow, timed), `volume_rate` (the
 //! exact rate of a pore's fluid volume from the particle velocities), `coupling` (PFV as a
-//! coupling of the step in the wall cell: moving grains, drained top, remeshing).
+//! coupling of the step in the wall cell: moving grains, drained top, remeshing);
+//! `periodic_network` (the Lees–Edwards cell's network: grains and their images in a checked
+//! ghost layer, twins by canonical key, throats with image shifts), `periodic_flow` (a mean
+//! pressure gradient as per-pore sources, one pinned pore, Darcy flux, forces) and
+//! `periodic_coupling` (PFV as a coupling of the step in the periodic shear cell), `tracking`
+//! (what both couplings follow between meshes: unwrapped positions, carried pressures).
 //! Unlike Yade, no conductance is clamped against a dimensional estimate: every guard is
 //! dimensionless, so the same packing in mm or m gives the same permeability.
 //! May import: `base::vec3`, `base::params`, `state::world`, `step::coupling`, `rheocal_mesh`,
@@ -21,8 +26,10 @@ pub mod domain;
 pub mod geometry;
 pub mod network;
 pub mod ordering;
+pub mod periodic_coupling;
 pub mod periodic_flow;
 pub mod periodic_network;
 pub mod permeability;
 pub mod solve;
+pub mod tracking;
 pub mod volume_rate;
