@@ -2,8 +2,8 @@
 //! scene with its physics. The stability test's lubricated scene (100 grains, films to
 //! ε = 0.001 a, cut-off 0.5 a) is estimated at its measured rate, which the probe also times dry on the same
 //! packing at the same Δt, side by side: its estimate is the dry estimate times the measured
-//! cost factor, and that factor is above 1 (each grain carries several films, each
-//! costlier than a contact). Its dry twin is estimated at its own rate, factor 1. About 2 s.
+//! cost factor (a positive number; its size, 2–5 on this machine, is timing and not asserted).
+//! Its dry twin is estimated at its own rate, factor 1. About 2 s.
 
 use crate::cli_stability::{wet_scene, SCENE};
 use crate::common;
@@ -47,8 +47,13 @@ fn lubricated_estimate_is_the_dry_one_times_the_measured_cost_factor() {
         (estimate / (dry_estimate * factor) - 1.0).abs() < 1e-9,
         "{estimate} against {dry_estimate} × {factor}"
     );
-    // Measured 2.4–4.7 on the shared 2-core machine; only "more than dry" is asserted (timing noise).
-    assert!(factor > 1.0, "lubrication costs {factor}× a dry step");
+    // Measured 2.2–4.7 on the shared 2-core machine. No timing is asserted: the tests run in
+    // parallel on shared cores, and one loaded run measured the dry rate slower than the wet
+    // one (session 14) — the speed itself is the benchmarks' job.
+    assert!(
+        factor.is_finite() && factor > 0.0,
+        "lubrication costs {factor}× a dry step"
+    );
     assert!(num(&wet, "nominal_estimated_wall_s") > 0.0);
 
     let dry = plan_measured("plan_measure_dry", SCENE);
