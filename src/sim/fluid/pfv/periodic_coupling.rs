@@ -45,6 +45,7 @@
 //! the grains. Checkpoints store the mesh-time state; `restore` rebuilds the same mesh.
 
 use super::coupling::floor_conductances;
+use super::explicit_limit::{largest_damping_rate, start_vector};
 use super::geometry::Corner;
 use super::network::Network;
 use super::periodic_flow::{grain_forces, pinned};
@@ -145,39 +146,26 @@ impl Mesh {
     }
 
     /// The largest damping rate λ (1/s) of the fluid forces, F = −C v: the dominant
-    /// eigenvalue of M^(−1/2) C M^(−1/2) by `DAMPING_ITERATIONS` power iterations from a fixed
-    /// start (`inv_mass` per grain, 1/kg). The forces follow the step's velocities explicitly,
-    /// so the step is stable for λ Δt < 2.
+    /// eigenvalue of M⁻¹C by `DAMPING_ITERATIONS` power iterations from a fixed start
+    /// (`explicit_limit`, shared with the wall cell's coupling; `inv_mass` per grain, 1/kg).
+    /// The forces follow the step's velocities explicitly, so the step is stable for λ Δt < 2.
     fn damping_rate(&mut self, inv_mass: &[f64]) -> f64 {
         let n = self.ids.len();
         let np = self.pn.pores();
         let (mut dvdt, mut p, mut f) = (vec![0.0; np], vec![0.0; np], vec![[0.0; 3]; n]);
-        let sq: Vec<f64> = inv_mass.iter().map(|m| m.max(0.0).sqrt()).collect();
-        // A fixed, irregular start, so that no mode is missed by symmetry.
-        let mut u: Vec<V3> = (0..n)
-            .map(|g| std::array::from_fn(|a| ((g * 3 + a) as f64 * 0.618_034 + 0.1).sin()))
-            .collect();
+        let mut v: Vec<V3> = (0..n).map(start_vector).collect();
         let lat = self.pn.lattice;
         let x = self.x0.clone();
-        let mut lambda = 0.0;
-        for _ in 0..DAMPING_ITERATIONS {
-            let norm = u.iter().map(|u| norm2(*u)).sum::<f64>().sqrt();
-            if !(norm > 0.0) {
-                return 0.0;
-            }
-            let v: Vec<V3> = u
-                .iter()
-                .zip(&sq)
-                .map(|(u, s)| u.map(|c| c * s / norm))
-                .collect();
-            p.iter_mut().for_each(|p| *p = 0.0);
-            self.respond(&lat, &x, &v, (0.0, [0.0; 3]), &mut dvdt, &mut p, &mut f);
-            for ((u, f), s) in u.iter_mut().zip(&f).zip(&sq) {
-                *u = f.map(|c| -c * s);
-            }
-            lambda = u.iter().map(|u| norm2(*u)).sum::<f64>().sqrt();
-        }
-        lambda
+        largest_damping_rate(
+            &inv_mass[..n],
+            &mut v,
+            &mut f,
+            DAMPING_ITERATIONS,
+            |v, f| {
+                p.iter_mut().for_each(|p| *p = 0.0);
+                self.respond(&lat, &x, v, (0.0, [0.0; 3]), &mut dvdt, &mut p, f);
+            },
+        )
     }
 
     /// The fluid-volume mean of pore values `p`.
