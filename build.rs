@@ -21,11 +21,18 @@ fn main() {
         return;
     };
     // Rebuild when HEAD moves (a commit, a checkout) or the index changes (dirty state).
-    if let Some(dir) = git(&["rev-parse", "--git-dir"]) {
-        println!("cargo:rerun-if-changed={dir}/HEAD");
-        println!("cargo:rerun-if-changed={dir}/index");
-        if let Some(r) = git(&["symbolic-ref", "-q", "HEAD"]) {
-            println!("cargo:rerun-if-changed={dir}/{r}");
+    // Each path as git resolves it (`--git-path`: in a worktree the branch refs live in the
+    // common git dir, not the worktree's), and only if it exists: cargo reruns a build script
+    // on every build for a watched path that is missing.
+    let mut watch = vec!["HEAD".to_string(), "index".to_string(), "packed-refs".to_string()];
+    if let Some(r) = git(&["symbolic-ref", "-q", "HEAD"]) {
+        watch.push(r);
+    }
+    for w in &watch {
+        if let Some(path) = git(&["rev-parse", "--git-path", w]) {
+            if std::path::Path::new(&path).exists() {
+                println!("cargo:rerun-if-changed={path}");
+            }
         }
     }
     let dirty =
