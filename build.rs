@@ -24,7 +24,11 @@ fn main() {
     // Each path as git resolves it (`--git-path`: in a worktree the branch refs live in the
     // common git dir, not the worktree's), and only if it exists: cargo reruns a build script
     // on every build for a watched path that is missing.
-    let mut watch = vec!["HEAD".to_string(), "index".to_string(), "packed-refs".to_string()];
+    let mut watch = vec![
+        "HEAD".to_string(),
+        "index".to_string(),
+        "packed-refs".to_string(),
+    ];
     if let Some(r) = git(&["symbolic-ref", "-q", "HEAD"]) {
         watch.push(r);
     }

@@ -317,7 +317,10 @@ impl PfvCoupling {
             .iter()
             .map(|id| w.inv_mass[local[*id as usize] as usize])
             .collect();
-        if !warm || self.mode.len() != n {
+        // A cold start also after a restart (the eigenvector is not checkpointed) or when
+        // the grain count changed: then the full count of iterations.
+        let cold = !warm || self.mode.len() != n;
+        if cold {
             self.mode = (0..n).map(start_vector).collect();
         }
         let mut f = vec![[0.0; 3]; n];
@@ -325,10 +328,10 @@ impl PfvCoupling {
         let mut p = vec![0.0; m.net.pores()];
         let mut wf = [[0.0; 3]; 6];
         let x = &self.x;
-        let iterations = if warm {
-            WARM_ITERATIONS
-        } else {
+        let iterations = if cold {
             FIRST_ITERATIONS
+        } else {
+            WARM_ITERATIONS
         };
         let rate = largest_damping_rate(&inv, &mut self.mode, &mut f, iterations, |v, f| {
             p.iter_mut().for_each(|q| *q = 0.0);
