@@ -69,14 +69,6 @@ pub const FIXED_NOT_RUN: &str =
 pub const MOVING_PFV: &str =
     "pfv: moving grains take the coupling in cell.kind = \"wall-shear\" or \"periodic-shear\" only";
 
-/// The known bias of PFV in a sheared wall cell, warned by `plan` and `run`: the pore mesh
-/// is a box whose x and z faces are no-flux walls, while the cell is periodic in x and z. The
-/// grains streaming through those faces press on them: measured on 2026-12-24 in
-/// `examples/scenes/wall_shear_pfv.toml` (P = 100 Pa), the top half's pore pressure ran from
-/// −27 Pa at the upstream face to +13 Pa at the downstream one 900 steps into the shear
-/// (`tests/fluid/pfv_wall_bias.rs`, `#[ignore]`d).
-pub const SHEARED_WALL_CELL_BIAS: &str = "pfv: the pore mesh's x and z faces are no-flux walls, not periodic images: grains streaming through them press on them, a spurious pressure gradient along the flow (−27 to +13 Pa across the top half at P = 100 Pa in examples/scenes/wall_shear_pfv.toml); a sheared PFV wall cell's μ, φ and P_fluid carry that bias until the mesh is periodic in x and z (a load without shear, as in consolidation, does not)";
-
 /// Default `pfv.remesh_volumetric_strain`: Yade's `defTolerance`.
 pub const DEFAULT_REMESH_VOLUMETRIC_STRAIN: f64 = 0.05;
 /// Default `pfv.remesh_displacement`, mean diameters: a tenth of a grain keeps every pore's

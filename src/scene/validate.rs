@@ -490,9 +490,6 @@ pub fn validate(cfg: &SceneConfig, base_dir: &Path) -> Result<Resolved, String> 
         fluid.as_ref(),
         &particles,
     )?;
-    if pfv.is_some() && walled {
-        warnings.push(super::pfv::SHEARED_WALL_CELL_BIAS.into());
-    }
     let fluid_forces = match (lubrication.is_some(), drag.is_some(), pfv.is_some()) {
         (true, _, _) => Some("lubrication"),
         (false, true, _) => Some("fluid.drag"),

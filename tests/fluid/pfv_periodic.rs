@@ -46,11 +46,16 @@ fn solid(r: &[f64]) -> f64 {
 /// The tetrahedra tile the cell once, the pores fill it around the grains, every pore has
 /// four neighbours that list it back across the same face with the opposite image.
 fn check_sum_rules(pn: &PeriodicNetwork, r: &[f64], lat: &Lattice) {
+    check_tiling(pn, r, lat.volume(), "");
+}
+
+/// The sum rules and neighbours of a periodic network over a period of volume `v`, m³
+/// (`note` printed with the counts).
+pub(crate) fn check_tiling(pn: &PeriodicNetwork, r: &[f64], v: f64, note: &str) {
     let tets: f64 = pn.tet_volume.iter().sum();
     let fluid: f64 = pn.net.fluid_volume.iter().sum();
-    let v = lat.volume();
     eprintln!(
-        "pores {}, throats {}, mesh vertices {} for {} grains, ghost layer {:.2} d, \
+        "pores {}, throats {}, mesh vertices {} for {} grains, ghost layer {:.2} d, {note}\
          Σ V_tet/V − 1 = {:.1e}, Σ V_f/(V − V_s) − 1 = {:.1e}",
         pn.pores(),
         pn.net.throats.len(),
@@ -125,19 +130,24 @@ fn translating_every_grain_gives_the_same_network_up_to_relabelling() {
         let a = build_periodic(&x, &r, lat, ETA).expect("mesh");
         let d = [0.3183 * lat.l[0], 0.5477 * lat.l[1], 0.7071 * lat.l[2]];
         let b = build_periodic(&translated(&x, d, &lat), &r, lat, ETA).expect("mesh");
-        assert_eq!(a.pores(), b.pores());
-        assert_eq!(a.net.throats.len(), b.net.throats.len());
-        let va = sorted(a.net.fluid_volume.clone());
-        let vb = sorted(b.net.fluid_volume.clone());
-        let vmax = va.iter().cloned().fold(0.0, f64::max);
-        for (p, q) in va.iter().zip(&vb) {
-            assert!((p - q).abs() <= 1e-9 * vmax, "{p} vs {q}");
-        }
-        let ka = sorted(a.net.throats.iter().map(|t| t.k).collect());
-        let kb = sorted(b.net.throats.iter().map(|t| t.k).collect());
-        for (p, q) in ka.iter().zip(&kb) {
-            assert!(rel(*p, *q) < 1e-6, "{p} vs {q}");
-        }
+        same_up_to_relabelling(&a, &b);
+    }
+}
+
+/// Two networks with the same pore and throat counts, fluid volumes and conductances as sets.
+pub(crate) fn same_up_to_relabelling(a: &PeriodicNetwork, b: &PeriodicNetwork) {
+    assert_eq!(a.pores(), b.pores());
+    assert_eq!(a.net.throats.len(), b.net.throats.len());
+    let va = sorted(a.net.fluid_volume.clone());
+    let vb = sorted(b.net.fluid_volume.clone());
+    let vmax = va.iter().cloned().fold(0.0, f64::max);
+    for (p, q) in va.iter().zip(&vb) {
+        assert!((p - q).abs() <= 1e-9 * vmax, "{p} vs {q}");
+    }
+    let ka = sorted(a.net.throats.iter().map(|t| t.k).collect());
+    let kb = sorted(b.net.throats.iter().map(|t| t.k).collect());
+    for (p, q) in ka.iter().zip(&kb) {
+        assert!(rel(*p, *q) < 1e-6, "{p} vs {q}");
     }
 }
 

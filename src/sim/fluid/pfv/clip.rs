@@ -34,7 +34,7 @@ pub fn clip_polygon(p: &[V3], n: V3, d: f64, cut: &mut Vec<V3>) -> Vec<V3> {
             out.push(a);
         }
         if (fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0) {
-            let x = add(a, scale(sub(b, a), fa / (fa - fb)));
+            let x = crossing(a, fa, b, fb);
             out.push(x);
             cut.push(x);
         } else if fa == 0.0 {
@@ -42,6 +42,20 @@ pub fn clip_polygon(p: &[V3], n: V3, d: f64, cut: &mut Vec<V3>) -> Vec<V3> {
         }
     }
     out
+}
+
+/// Where the edge a–b crosses the plane, given the signed distances `fa`, `fb` (opposite
+/// signs): interpolated from the endpoint inside (f < 0). The other may be a boundary sphere's
+/// centre ~1e9 edges away (`slab_walls`); from it, x = a + (b − a) t with t ≈ 1 would cancel
+/// two lengths of that size and keep only ~1e-7 of an edge. From the inside the step is short
+/// and exact to rounding; both pores of a face get the same point.
+#[inline]
+pub fn crossing(a: V3, fa: f64, b: V3, fb: f64) -> V3 {
+    if fa < 0.0 {
+        add(a, scale(sub(b, a), fa / (fa - fb)))
+    } else {
+        add(b, scale(sub(a, b), fb / (fb - fa)))
+    }
 }
 
 /// Points lying on the plane with normal `n`, ordered around their mean (a convex polygon).

@@ -1,12 +1,18 @@
 //! PFV as a coupling of the step (Chareyre et al. 2012; Catalano et al. 2014): the pore
-//! network of the regular triangulation of the grains in the box between the cell's x and z
-//! faces and from the lowest grain bottom to the highest grain top; the x, z faces and the
-//! bottom are no-flux walls, the top a drained face at p = 0 — the porous piston of an
-//! oedometer: the glued wall particles are left out of the network (the top wall loads the
-//! grains through its contacts; the fluid at the drained face carries no excess pressure).
+//! network of the regular triangulation of the grains and of their periodic images in x and
+//! z within a ghost layer (`periodic_network::build_slab`; the wall cell is plain periodic in
+//! x and z — offset 0, no streaming: its walls drive the shear), closed in y by two walls
+//! (`slab_walls`) at the lowest grain bottom and the highest grain top: the bottom a no-flux
+//! wall, the top a drained face at p = 0 — the porous piston of an oedometer. The glued wall
+//! particles are left out of the network (the top wall loads the grains through its
+//! contacts; the fluid at the drained face carries no excess pressure). Grains streaming
+//! through the x faces stream through the pore mesh too: no face along the flow presses on
+//! them (with no-flux x and z faces, a box mesh, the top half read −27 Pa at the upstream face
+//! and +13 Pa at the downstream one at P = 100 Pa: `tests/fluid/pfv_wall_bias.rs`).
 //! Each step:
 //! 1. the volume rate dV_i/dt of every pore from the particle velocities at the current
-//!    positions on the mesh's topology: the rate of its tetrahedron (clipped to the box;
+//!    positions on the mesh's topology — an image at I sits at x_g + I·L and moves with its
+//!    grain: the rate of its tetrahedron (clipped to the slab;
 //!    `volume_rate::tet_volume_rate`). The exact fluid-volume rate (`fluid_volume_rate`)
 //!    differs by the grain sectors' part, which sums to zero around every grain (it moves
 //!    solid between neighbouring pores) but is ill-conditioned on nearly flat faces: on a
@@ -15,31 +21,35 @@
 //!    throat). Yade's `volumeCell` uses the tetrahedron's rate for the same reason;
 //! 2. the pressures from Σ_j K_ij (p_i − p_j) = −dV_i/dt (eq. 9), plus the storage
 //!    V_f,i/(K_f Δt) (p_i − p_i⁻) of a compressible fluid (`solve`);
-//! 3. the fluid force on each grain, Σ_i p_i × its cached share vectors (§2.4; `network`),
-//!    into the coupling loads (the box walls' shares are kept for diagnostics: the bottom is at
-//!    rest, the drained top at p = 0 takes only the viscous share);
+//! 3. the fluid force on each grain, Σ_i p_i × its cached share vectors (§2.4; `network`;
+//!    an image's shares are its grain's), into the coupling loads (the two walls' shares are
+//!    kept for diagnostics: the bottom is at rest, the drained top at p = 0 takes only the
+//!    viscous share);
 //! 4. the pore-pressure part of the stress, p̄ V δ_ab (p̄ the fluid-volume mean, V the wall
 //!    cell's layer between the wall centre planes).
 //!
 //! Between two meshes the topology is kept; as in Yade, the conductances and the force
 //! vectors are those of the mesh (frozen), only the volume rates follow the motion. A new mesh
-//! is built when the cumulative volumetric strain |∫ Σ_i dV_i/dt dt| / V_box or the largest
-//! particle displacement since the last mesh passes `[pfv]`'s thresholds; a compressible
+//! is built when the cumulative volumetric strain |∫ Σ_i dV_i/dt dt| / V_layer or the largest
+//! particle displacement since the last mesh passes `[pfv]`'s thresholds (an image moves with
+//! its grain: the cell's edges are fixed); a compressible
 //! fluid's pressures are carried over through the particles (each new pore gets the mean of
 //! its grains' fluid-volume-weighted old pressures). Meshing allocates; the steps between do
 //! not.
 //!
-//! Checkpoints store the mesh-time positions, radii and box and the pressures; `restore`
+//! Checkpoints store the mesh-time positions, radii, the slab (as a box: x, z the cell) and the
+//! pressures; `restore`
 //! rebuilds the same mesh from them (the triangulation is deterministic), so a restart
 //! continues as the uninterrupted run does.
 //!
 //! The pressure is implicit, but the fluid forces follow the velocities of the step (as in
 //! Yade): linearised, a damping F = −C v on all grains at once, stable for Δt ≤ 2/λ_max(M⁻¹C).
 //! Each new mesh finds λ_max by power iteration on this coupling's own map v ↦ F(v)
-//! (`explicit_limit`), and a Δt over 2/λ stops the step with a one-line error naming the factor
-//! by which `run.timestep_fraction` must fall (`Coupling::failure`; `probe_timestep` runs
-//! past it, for stability maps). Measured (`tests/fluid/pfv_explicit_limit.rs`): the bound is
-//! sharp to ±10 %. An implicit coupling, (A + B (Δt/M) Bᵀ) p factorised once per mesh, would
+//! (`explicit_limit`), and a Δt over `COUPLING_DT_SAFETY` × 2/λ stops the step with a one-line
+//! error naming the factor by which `run.timestep_fraction` must fall (`Coupling::failure`;
+//! `probe_timestep` runs past it, for stability maps). Measured
+//! (`tests/fluid/pfv_explicit_limit.rs`, η = 1 Pa·s): 0.8 × 2/λ runs as the contact Δt does,
+//! 0.9 × does not (the contact springs share the step). An implicit coupling, (A + B (Δt/M) Bᵀ) p factorised once per mesh, would
 //! remove it.
 
 use super::domain::BoxDomain;
@@ -47,8 +57,9 @@ use super::explicit_limit::{
     largest_damping_rate, start_vector, FIRST_ITERATIONS, WARM_ITERATIONS,
 };
 use super::geometry::Corner;
-use super::network::{Faces, Network, PoreKind};
-use super::permeability::mesh_network_with;
+use super::network::Network;
+use super::periodic_network::{build_slab, PeriodicNetwork};
+use super::slab_walls::SlabWalls;
 use super::solve::PressureSolver;
 use super::tracking::{
     carry_pressures, index_ids, load_mesh, save_mesh, unwrap_onto, update_mesh, PoreGrains,
@@ -58,10 +69,7 @@ use super::volume_rate::tet_volume_rate;
 use crate::sim::base::params::PfvParams;
 use crate::sim::base::vec3::V3;
 use crate::sim::state::world::World;
-use crate::sim::step::coupling::{Coupling, CouplingStress, LoadsMut};
-
-/// The wall number of the drained top face (y at the top).
-const DRAINED_WALL: usize = 3;
+use crate::sim::step::coupling::{Coupling, CouplingStress, LoadsMut, COUPLING_DT_SAFETY};
 
 /// Floor on an open throat's conductance as a fraction of the median of the mesh's open
 /// throats (like Yade's `clampKValues`, but relative to the network's own median, so
@@ -97,14 +105,17 @@ pub fn floor_conductances(net: &mut Network) {
 
 /// One mesh and its solver.
 struct Mesh {
-    /// Global id, position and radius of each mesh vertex at mesh time.
+    /// Global id, position and radius of each grain at mesh time.
     ids: Vec<u32>,
     x0: Vec<V3>,
     r: Vec<f64>,
+    /// The slab as a box: x, z the cell, y between the walls.
     domain: BoxDomain,
+    /// The geometric vertex of each wall (`SlabWalls::far_points`; walls 2, 3 only).
     walls: [V3; 6],
     planes: [(V3, f64); 6],
-    net: Network,
+    /// The network (`pn.net`: the solver's, the top pores drained) and its images.
+    pn: PeriodicNetwork,
     solver: PressureSolver,
     /// ∫ Σ_i dV_i/dt dt since the mesh, m³.
     volume_change: f64,
@@ -123,13 +134,18 @@ fn fluid_forces(
     force: &mut [V3],
     wall_force: &mut [V3; 6],
 ) -> f64 {
-    let ng = m.net.n_grains;
+    let ng = m.pn.net.n_grains;
+    let lat = m.pn.lattice;
     let mut total = 0.0;
-    for (i, tet) in m.net.vertices.iter().enumerate() {
-        let corner = |k: u32| {
-            let k = k as usize;
+    for (i, (tet, image)) in m.pn.net.vertices.iter().zip(&m.pn.vertex_image).enumerate() {
+        let corner = |s: usize| {
+            let k = tet[s] as usize;
             if k < ng {
-                Corner::Grain { x: x[k], r: m.r[k] }
+                let d = lat.shift(image[s]);
+                Corner::Grain {
+                    x: [x[k][0] + d[0], x[k][1] + d[1], x[k][2] + d[2]],
+                    r: m.r[k],
+                }
             } else {
                 Corner::Wall {
                     x: m.walls[k - ng],
@@ -137,6 +153,7 @@ fn fluid_forces(
                 }
             }
         };
+        // An image moves with its grain (no streaming between images in the wall cell).
         let vel = |k: u32| {
             if (k as usize) < ng {
                 v[k as usize]
@@ -144,12 +161,12 @@ fn fluid_forces(
                 [0.0; 3]
             }
         };
-        let rate = tet_volume_rate(tet.map(corner), tet.map(vel), &m.planes);
+        let rate = tet_volume_rate(std::array::from_fn(corner), tet.map(vel), &m.planes);
         dvdt[i] = rate;
         total += rate;
     }
-    m.solver.solve(&m.net, 0.0, 0.0, Some(dvdt), p);
-    m.net.forces(p, force, wall_force);
+    m.solver.solve(&m.pn.net, 0.0, 0.0, Some(dvdt), p);
+    m.pn.net.forces(p, force, wall_force);
     total
 }
 
@@ -183,13 +200,6 @@ pub struct PfvCoupling {
     failure: Option<String>,
 }
 
-/// The faces of the wall cell's network: the top drained, the rest no-flux.
-fn faces() -> Faces {
-    let mut f = [None; 6];
-    f[DRAINED_WALL] = Some(PoreKind::Outlet);
-    f
-}
-
 impl PfvCoupling {
     pub fn new(params: PfvParams) -> PfvCoupling {
         PfvCoupling {
@@ -212,8 +222,8 @@ impl PfvCoupling {
         }
     }
 
-    /// The box of grains `x`, `r` in world `w`: the cell's x and z extent, y from the lowest
-    /// grain bottom to the highest grain top.
+    /// The slab of grains `x`, `r` in world `w` as a box: the cell's x and z extent, y from the
+    /// lowest grain bottom to the highest grain top.
     fn box_of(w: &World, x: &[V3], r: &[f64]) -> BoxDomain {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for (p, r) in x.iter().zip(r) {
@@ -235,26 +245,34 @@ impl PfvCoupling {
         domain: BoxDomain,
         dt: f64,
     ) -> Result<Mesh, String> {
-        let too_thin = "pfv: a pore touches the drained top and another imposed face";
-        let m = mesh_network_with(&x0, &r, &domain, &faces(), self.params.viscosity, too_thin)?;
-        let mut net = m.net;
-        floor_conductances(&mut net);
+        let walls = SlabWalls {
+            lo: domain.lo[1],
+            hi: domain.hi[1],
+        };
+        let l = domain.size();
+        let mut pn = build_slab(&x0, &r, l, walls, self.params.viscosity)?;
+        floor_conductances(&mut pn.net);
         let storage: Option<Vec<f64>> = self.params.fluid_bulk_modulus.map(|kf| {
-            net.fluid_volume
+            pn.net
+                .fluid_volume
                 .iter()
                 .map(|v| v.max(0.0) / (kf * dt))
                 .collect()
         });
-        let solver = PressureSolver::with_storage(&net, storage.as_deref())
+        let solver = PressureSolver::with_storage(&pn.net, storage.as_deref())
             .map_err(|e| format!("pfv: {e}"))?;
+        let mut vertex = [[0.0; 3]; 6];
+        let [bottom, top] = walls.far_points(l);
+        vertex[super::slab_walls::BOTTOM] = bottom;
+        vertex[super::slab_walls::TOP] = top;
         Ok(Mesh {
             ids,
             x0,
             r,
-            walls: domain.boundary_spheres().map(|(c, _)| c),
-            planes: domain.planes(),
+            walls: vertex,
+            planes: walls.planes(),
             domain,
-            net,
+            pn,
             solver,
             volume_change: 0.0,
         })
@@ -274,9 +292,9 @@ impl PfvCoupling {
         self.dt = dt;
         self.x = mesh.x0.clone();
         self.v = vec![[0.0; 3]; n];
-        self.dvdt = vec![0.0; mesh.net.pores()];
+        self.dvdt = vec![0.0; mesh.pn.net.pores()];
         self.force = vec![[0.0; 3]; n];
-        self.p = carried.unwrap_or_else(|| vec![0.0; mesh.net.pores()]);
+        self.p = carried.unwrap_or_else(|| vec![0.0; mesh.pn.net.pores()]);
         self.mesh = Some(mesh);
         self.meshes += 1;
         Ok(())
@@ -289,15 +307,15 @@ impl PfvCoupling {
         Some(carry_pressures(
             &PoreGrains {
                 ids: &old.ids,
-                vertices: &old.net.vertices,
-                n_grains: old.net.n_grains,
+                vertices: &old.pn.net.vertices,
+                n_grains: old.pn.net.n_grains,
             },
-            &old.net.fluid_volume,
+            &old.pn.net.fluid_volume,
             &self.p,
             &PoreGrains {
                 ids: &new.ids,
-                vertices: &new.net.vertices,
-                n_grains: new.net.n_grains,
+                vertices: &new.pn.net.vertices,
+                n_grains: new.pn.net.n_grains,
             },
         ))
     }
@@ -324,8 +342,8 @@ impl PfvCoupling {
             self.mode = (0..n).map(start_vector).collect();
         }
         let mut f = vec![[0.0; 3]; n];
-        let mut dvdt = vec![0.0; m.net.pores()];
-        let mut p = vec![0.0; m.net.pores()];
+        let mut dvdt = vec![0.0; m.pn.net.pores()];
+        let mut p = vec![0.0; m.pn.net.pores()];
         let mut wf = [[0.0; 3]; 6];
         let x = &self.x;
         let iterations = if cold {
@@ -338,10 +356,13 @@ impl PfvCoupling {
             fluid_forces(m, x, v, &mut dvdt, &mut p, f, &mut wf);
         });
         self.damping_rate = rate;
-        let limit = 2.0 / rate;
+        // The contact springs share the step: measured on the consolidation packing at
+        // η = 1 Pa·s (`tests/fluid/pfv_explicit_limit.rs`), 0.8 × 2/λ runs as the contact Δt
+        // does and 0.9 × does not, so Δt is held to `COUPLING_DT_SAFETY` × 2/λ.
+        let limit = COUPLING_DT_SAFETY * 2.0 / rate;
         if dt > limit && !self.probing {
             return Err(format!(
-                "pfv: Δt = {dt:.3e} s is over the explicit fluid coupling's stability limit 2/λ = {limit:.3e} s at t = {:.3e} s (λ = {rate:.3e} 1/s, the largest damping rate of the pore pressures on the grains): lower run.timestep_fraction by a factor of at least {:.2}",
+                "pfv: Δt = {dt:.3e} s is over the explicit fluid coupling's stability limit {COUPLING_DT_SAFETY} × 2/λ = {limit:.3e} s at t = {:.3e} s (λ = {rate:.3e} 1/s, the largest damping rate of the pore pressures on the grains): lower run.timestep_fraction by a factor of at least {:.2}",
                 w.time,
                 dt / limit
             ));
@@ -350,7 +371,7 @@ impl PfvCoupling {
     }
 
     /// The largest damping rate λ of the explicit coupling on the current mesh, 1/s (0 before
-    /// the first step): Δt must stay under 2/λ.
+    /// the first step): Δt must stay under `COUPLING_DT_SAFETY` × 2/λ.
     pub fn damping_rate(&self) -> f64 {
         self.damping_rate
     }
@@ -371,10 +392,10 @@ impl PfvCoupling {
         &self.p
     }
     pub fn pore_volumes(&self) -> &[f64] {
-        self.mesh.as_ref().map_or(&[], |m| &m.net.fluid_volume)
+        self.mesh.as_ref().map_or(&[], |m| &m.pn.net.fluid_volume)
     }
     pub fn pore_centres(&self) -> &[V3] {
-        self.mesh.as_ref().map_or(&[], |m| &m.net.centre)
+        self.mesh.as_ref().map_or(&[], |m| &m.pn.net.centre)
     }
     /// The box of the current mesh.
     pub fn domain(&self) -> Option<BoxDomain> {
@@ -452,7 +473,7 @@ impl Coupling for PfvCoupling {
         }
         // The pore-pressure part: p̄ over the fluid volume, on the box.
         let (mut pv, mut vv) = (0.0, 0.0);
-        for (p, v) in self.p.iter().zip(&m.net.fluid_volume) {
+        for (p, v) in self.p.iter().zip(&m.pn.net.fluid_volume) {
             if *v > 0.0 {
                 pv += p * v;
                 vv += v;
@@ -502,7 +523,7 @@ impl Coupling for PfvCoupling {
         };
         let (n, np) = (s.ids.len(), s.p.len());
         let mut mesh = self.mesh_of(s.ids, s.x0, s.r, domain, dt)?;
-        if mesh.net.pores() != np {
+        if mesh.pn.net.pores() != np {
             return Err("pfv checkpoint: the rebuilt mesh has another pore count".into());
         }
         mesh.volume_change = h[1];

@@ -9,10 +9,12 @@
 //! dissection of the pore graph), `solve` (faer sparse Cholesky, optional fluid storage;
 //! fluxes), `permeability` (a fixed packing's steady Darcy flow, timed), `volume_rate` (the
 //! exact rate of a pore's fluid volume from the particle velocities), `coupling` (PFV as a
-//! coupling of the step in the wall cell: moving grains, drained top, remeshing),
+//! coupling of the step in the wall cell: moving grains, a mesh periodic in x and z closed by
+//! `slab_walls` — a no-flux bottom, a drained top — remeshing),
 //! `explicit_limit` (the largest damping rate of the explicit coupling, by power iteration);
 //! `periodic_network` (the Lees–Edwards cell's network: grains and their images in a checked
-//! ghost layer, twins by canonical key, throats with image shifts), `periodic_flow` (a mean
+//! ghost layer, twins by canonical key, throats with image shifts; and `build_slab`, the same
+//! periodic in x and z only, with the wall cell's two walls), `periodic_flow` (a mean
 //! pressure gradient as per-pore sources, one pinned pore, Darcy flux, forces) and
 //! `periodic_coupling` (PFV as a coupling of the step in the periodic shear cell), `tracking`
 //! (what both couplings follow between meshes: unwrapped positions, carried pressures).
@@ -32,6 +34,7 @@ pub mod periodic_coupling;
 pub mod periodic_flow;
 pub mod periodic_network;
 pub mod permeability;
+pub mod slab_walls;
 pub mod solve;
 pub mod tracking;
 pub mod volume_rate;

@@ -17,6 +17,7 @@
 //! Exact for any positions (overlapping spheres included: it is the derivative of the same
 //! function). Runs every step: no allocation (the clipped faces live on the stack).
 
+use super::clip::crossing;
 use super::geometry::{angle_at, Corner};
 use crate::sim::base::vec3::{add, cross, dot, norm2, scale, sub, V3};
 
@@ -34,7 +35,7 @@ fn clip_into(p: &[V3], nrm: V3, d: f64, out: &mut [V3; MAX_POLY]) -> usize {
             m += 1;
         }
         if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) && m < MAX_POLY {
-            out[m] = add(a, scale(sub(b, a), fa / (fa - fb)));
+            out[m] = crossing(a, fa, b, fb);
             m += 1;
         }
     }
