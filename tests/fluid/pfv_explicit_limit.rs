@@ -72,7 +72,7 @@ fn the_explicit_coupling_is_stable_under_its_limit_and_refused_over_it() {
     let reference = run(None, false).expect("the contact Δt runs");
     let under = run(Some(0.9), false).expect("0.9 × the limit runs");
     println!(
-        "2/λ = {lim:.4e} s: settlement {:.3e} m at the contact Δt, {:.3e} m at 0.9×; largest |p̄| {:.1} and {:.1} Pa",
+        "{COUPLING_DT_SAFETY} × 2/λ = {lim:.4e} s: settlement {:.3e} m at the contact Δt, {:.3e} m at 0.9×; largest |p̄| {:.1} and {:.1} Pa",
         reference.0, under.0, reference.1, under.1
     );
     assert!(reference.0 > 0.0 && reference.1 < STEP, "{reference:?}");

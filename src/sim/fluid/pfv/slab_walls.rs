@@ -99,10 +99,11 @@ mod tests {
         let planes = w.planes();
         for (k, (c, wt)) in w.boundary_spheres(l).iter().enumerate() {
             let (n, d) = planes[[BOTTOM, TOP][k]];
-            // The sphere's surface point on its axis lies on its plane (to the rounding of
-            // its centre and radius, a few ulp(R)).
+            // The sphere's surface point on its axis, R in from its centre (which is out
+            // along the outward normal), lies on its plane (to the rounding of its centre and
+            // radius, a few ulp(R)).
             let big = wt.sqrt();
-            let surface = c[1] + n[1] * big;
+            let surface = c[1] - n[1] * big;
             let at = n[1] * d;
             assert!(
                 (surface - at).abs() <= 4.0 * f64::EPSILON * big,
