@@ -96,3 +96,64 @@ fn translating_every_grain_along_the_periodic_axes_gives_the_same_slab_network()
         assert_eq!(count(&a), count(&b));
     }
 }
+
+/// The wall cell's coupling (`PfvCoupling`) on `x`, `r` moving with `v`: the pore pressures
+/// of one evaluation, Pa.
+fn coupled_pressures(x: &[[f64; 3]], r: &[f64], v: &[[f64; 3]]) -> Vec<f64> {
+    use rheocal::sim::base::params::PfvParams;
+    use rheocal::sim::fluid::pfv::coupling::PfvCoupling;
+    use rheocal::sim::state::cell::LeesEdwardsCell;
+    use rheocal::sim::state::world::World;
+    use rheocal::sim::step::coupling::{Coupling, LoadsMut};
+    // The wall cell's Lees–Edwards cell: offset 0, far taller than the layer.
+    let cell = LeesEdwardsCell {
+        l: [L[0], 10.0 * L[1], L[2]],
+        offset: 0.0,
+    };
+    let mut w = World::new(cell, x.to_vec(), r.to_vec(), 2500.0);
+    w.vel = v.to_vec();
+    let mut c = PfvCoupling::new(PfvParams {
+        viscosity: ETA,
+        fluid_bulk_modulus: None,
+        remesh_volumetric_strain: 0.05,
+        remesh_displacement: 1.0e-4,
+    });
+    let (mut f, mut t) = (vec![[0.0; 3]; x.len()], vec![[0.0; 3]; x.len()]);
+    c.probe_timesteps();
+    c.add_loads(
+        &w,
+        1.0e-7,
+        true,
+        LoadsMut {
+            force: &mut f,
+            torque: &mut t,
+        },
+    );
+    assert_eq!(c.failure(), None);
+    c.pressures().to_vec()
+}
+
+#[test]
+fn grains_streaming_along_the_periodic_axes_make_no_pore_pressure() {
+    // Every grain moving at the same velocity along x and z (the wall cell's grains
+    // streaming through its periodic faces) changes no pore's volume: no pressure. (On the box
+    // mesh with no-flux x and z faces this compressed the downstream pores: the bias of
+    // `pfv_wall_bias`.) The reference: the pressures of the same speed with random directions.
+    let (x, r, _) = packing(24);
+    let u = 1.0e-3;
+    let stream = vec![[u, 0.0, 0.5 * u]; x.len()];
+    let random: Vec<[f64; 3]> = (0..x.len())
+        .map(|i| std::array::from_fn(|a| u * (((3 * i + a) as f64) * 1.618).sin()))
+        .collect();
+    let max_abs = |p: &[f64]| p.iter().map(|p| p.abs()).fold(0.0, f64::max);
+    let (ps, pr) = (
+        max_abs(&coupled_pressures(&x, &r, &stream)),
+        max_abs(&coupled_pressures(&x, &r, &random)),
+    );
+    eprintln!("largest |p|: streaming {ps:.3e} Pa, random {pr:.3e} Pa");
+    assert!(pr > 0.0);
+    assert!(
+        ps < 1e-9 * pr,
+        "streaming grains make {ps:e} Pa against {pr:e}"
+    );
+}
