@@ -12,7 +12,8 @@
 //! sawtooth, b ≈ +40 Pa) and asserts that the rounds' mean slope is within three times the
 //! rounds' scatter of it from zero (the scatter itself, not over √rounds: the rounds are 150
 //! steps apart and correlated), and that the scatter is small enough for the old bias to stand
-//! out.
+//! out. Measured 2026-12-25 on the periodic mesh: slopes −0.25, 1.28, 0.34, 0.80, 2.31,
+//! 2.08 Pa, mean 1.09 Pa, scatter 0.99 Pa (3 s).
 
 use rheocal::scene::parse;
 use rheocal::sim::engine::simulation::Simulation;
