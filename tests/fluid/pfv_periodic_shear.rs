@@ -68,7 +68,8 @@ fn suspension_shear_with_pfv_reaches_the_lubrication_only_mu_and_phi() {
         agree((wet[2], wet[3]), (dry[2], dry[3])),
         "φ: {wet:?} vs {dry:?}"
     );
-    // Drained at the mean: no pore-pressure part in the stress.
-    assert_eq!(wet[4], 0.0);
+    // Drained at the mean: the pore pressures' part is their stresslet on the grains, a
+    // small part of P (measured −0.78 Pa at P = 100 Pa); none without PFV.
+    assert!(wet[4].abs() < 0.05 * 100.0, "P_fluid = {}", wet[4]);
     assert_eq!(dry[4], 0.0);
 }

@@ -33,5 +33,6 @@ pub mod periodic_flow;
 pub mod periodic_network;
 pub mod permeability;
 pub mod solve;
+pub mod stresslet;
 pub mod tracking;
 pub mod volume_rate;

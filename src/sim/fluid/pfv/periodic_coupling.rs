@@ -5,8 +5,11 @@
 //! Drained at the mean: the cell is a point of a suspension whose fluid pressure is imposed
 //! from outside (as in the pressure-imposed rheometry behind μ(Iv), φ(Iv), where the
 //! barostat's P is the particle pressure): the cell's net volume rate Σ_i dV_i/dt is exchanged
-//! with the surroundings in proportion to each pore's fluid volume, and the fluid-volume mean
-//! pore pressure p̄ is the surroundings' (0). What acts on the grains is the pressure field of
+//! with the surroundings in proportion to each pore's tetrahedron volume, and the fluid-volume
+//! mean pore pressure p̄ is the surroundings' (0). (The drainage of a point of the continuum is
+//! smooth at the cell's scale: a uniform dilation ε̇ of the mixture opens each pore by
+//! ε̇ V_tet and is fed that, so the barostat's affine motion makes no pore pressure; weighted
+//! by fluid volume, the solid-rich pores were underfed and the fluid-rich ones over-fed.) What acts on the grains is the pressure field of
 //! the local, non-affine volume changes. Why not one pinned pore as the drain (a point sink per
 //! cell): its mean pressure answers the barostat's ε̇ instantly, p̄ ≈ C ε̇ with C ~ η L²/k,
 //! and the explicit barostat then sees a stress that flips sign with its own rate each step —
@@ -21,12 +24,15 @@
 //!    taken from the cell's change over the last step: `apply_strain` remaps positions, not
 //!    velocities). The streaming part is divergence-free and adds nothing; the affine dilation
 //!    adds tr(ε̇) V_tet;
-//! 2. the pressures from Σ_j K_ij (p_i − p_j) = −(dV_i/dt − V_f,i Σ_j dV_j/dt / Σ_j V_f,j)
+//! 2. the pressures from Σ_j K_ij (p_i − p_j) = −(dV_i/dt − V_t,i Σ_j dV_j/dt / Σ_j V_t,j)
 //!    (eq. 9 with the exchange; `solve`), shifted to p̄ = 0;
 //! 3. the fluid force on each grain, Σ p_i × its cached share vectors (§2.4) onto the grain ids;
-//! 4. the pore-pressure stress p̄ V δ_ab is zero (p̄ = 0), and the PFV pressures carry no
-//!    shear stress: P_fluid and tau_fluid are 0 in summary.json, the lubrication stage
-//!    carries the fluid's shear part.
+//! 4. the pore pressures' part of the mixture stress, Σ_j p_j S_j (`stresslet`): the fluid's
+//!    own p̄ V_f δ (zero here) plus the stresslet of the pressures on the grains, whose trace
+//!    is 3 Σ_j p_j V_tet,j — with p̄ = 0 the grains still carry the uneven pressures' mean
+//!    stress; it is `P_fluid`/`tau_fluid` in summary.json and the barostat counts it (the
+//!    imposed P is the particle pressure beside the surroundings' fluid pressure, as in
+//!    pressure-imposed rheometry). The lubrication stage carries the films' part.
 //!
 //! Stability: the fluid forces follow the step's velocities explicitly, a damping F = −C v,
 //! stable for λ Δt < 2 with λ its largest rate. Δt is set before the packing exists, so the
@@ -51,13 +57,14 @@ use super::network::Network;
 use super::periodic_flow::{grain_forces, pinned};
 use super::periodic_network::{build_periodic, Image, Lattice, PeriodicNetwork, NO_WALLS};
 use super::solve::PressureSolver;
+use super::stresslet::{pore_stresslet, pressure_stress, Sym};
 use super::tracking::{
     carry_pressures, index_ids, load_mesh, save_mesh, unwrap_onto, update_mesh, PoreGrains,
     Remeshing,
 };
 use super::volume_rate::tet_volume_rate;
 use crate::sim::base::params::PfvParams;
-use crate::sim::base::vec3::{norm2, sub, V3};
+use crate::sim::base::vec3::{add, cross, dot, norm2, sub, V3};
 use crate::sim::state::world::World;
 use crate::sim::step::coupling::{
     lightest_sphere, Coupling, CouplingStress, LoadsMut, COUPLING_DT_SAFETY,
@@ -77,6 +84,10 @@ struct Mesh {
     volume_change: f64,
     /// Σ_i V_f,i (each ≥ 0), m³.
     fluid_total: f64,
+    /// Each pore's tetrahedron volume at the last step, m³ (the exchange's weights).
+    tet_volume: Vec<f64>,
+    /// Each pore's S_j: p_j S_j is its part of the mixture stress (`stresslet`), m³.
+    stresslet: Vec<Sym>,
     /// The fluid forces' largest damping rate λ, 1/s (`damping_rate`).
     damping: f64,
 }
@@ -114,7 +125,7 @@ impl Mesh {
         p: &mut [f64],
         force: &mut [V3],
     ) -> f64 {
-        let mut total = 0.0;
+        let (mut total, mut volume) = (0.0, 0.0);
         for (i, tet) in self.pn.net.vertices.iter().enumerate() {
             let images: &[Image; 4] = &self.pn.vertex_image[i];
             let pos: [V3; 4] = std::array::from_fn(|k| {
@@ -129,14 +140,18 @@ impl Mesh {
                 image_velocity(v[tet[k] as usize], pos[k], rates.0, rates.1)
             });
             let rate = tet_volume_rate(corners, vel, &NO_WALLS);
+            let v_tet = tet_volume(pos);
             dvdt[i] = rate;
+            self.tet_volume[i] = v_tet;
             total += rate;
+            volume += v_tet;
         }
         // Drained at the mean: the cell's net volume change is exchanged with the
-        // surroundings in proportion to each pore's fluid volume, and p̄ = 0.
-        let mean_rate = total / self.fluid_total;
-        for (d, vf) in dvdt.iter_mut().zip(&self.pn.net.fluid_volume) {
-            *d -= vf.max(0.0) * mean_rate;
+        // surroundings in proportion to each pore's tetrahedron volume (a uniform mixture
+        // dilation ε̇ then leaves every pore without source), and p̄ = 0.
+        let mean_rate = total / volume;
+        for (d, vt) in dvdt.iter_mut().zip(&self.tet_volume) {
+            *d -= vt * mean_rate;
         }
         self.solver.solve(&self.solve_net, 0.0, 0.0, Some(dvdt), p);
         let mean = self.fluid_mean(p);
@@ -177,6 +192,12 @@ impl Mesh {
             .sum();
         pv / self.fluid_total
     }
+}
+
+/// The volume of the tetrahedron with vertices `p`, m³.
+fn tet_volume(p: [V3; 4]) -> f64 {
+    let (a, b, c) = (sub(p[1], p[0]), sub(p[2], p[0]), sub(p[3], p[0]));
+    (dot(a, cross(b, c)) / 6.0).abs()
 }
 
 /// The PFV coupling of the periodic cell.
@@ -234,6 +255,18 @@ impl PeriodicPfvCoupling {
     ) -> Result<Mesh, String> {
         let mut pn = build_periodic(&x0, &r, lattice, self.params.viscosity)?;
         floor_conductances(&mut pn.net);
+        let stresslet = pn
+            .net
+            .vertices
+            .iter()
+            .zip(&pn.vertex_image)
+            .zip(&pn.net.fluid_volume)
+            .map(|((tet, images), vf)| {
+                let x = std::array::from_fn(|k| add(x0[tet[k] as usize], lattice.shift(images[k])));
+                let rr = std::array::from_fn(|k| r[tet[k] as usize]);
+                pore_stresslet(x, rr, *vf)
+            })
+            .collect();
         let storage: Option<Vec<f64>> = self.params.fluid_bulk_modulus.map(|kf| {
             pn.net
                 .fluid_volume
@@ -254,6 +287,8 @@ impl PeriodicPfvCoupling {
         Ok(Mesh {
             damping: 0.0,
             fluid_total,
+            tet_volume: vec![0.0; pn.pores()],
+            stresslet,
             ids,
             x0,
             r,
@@ -475,8 +510,11 @@ impl Coupling for PeriodicPfvCoupling {
             let a = self.force[g];
             *f = [f[0] + a[0], f[1] + a[1], f[2] + a[2]];
         }
-        // The pore-pressure part p̄ V δ is zero: p̄ is the surroundings' (module doc).
-        self.stress = CouplingStress::default();
+        // The pore pressures' part: the fluid's own (p̄ = 0) and their stresslet on the grains.
+        self.stress = CouplingStress {
+            fluid: pressure_stress(&m.stresslet, &self.p),
+            ..CouplingStress::default()
+        };
     }
 
     fn stress(&self) -> CouplingStress {
@@ -604,7 +642,48 @@ mod tests {
             assert!(norm2(total).sqrt() < 1e-10 * size, "{total:?} of {size:e}");
             let pmax = max_abs(c.pressures());
             assert!(c.mean_pressure().abs() < 1e-12 * pmax);
-            assert_eq!(c.stress(), CouplingStress::default());
+            // The stress part is Σ p_j S_j, its trace 3 Σ p_j V_tet,j.
+            let m = c.mesh.as_ref().unwrap();
+            let fl = c.stress().fluid;
+            let iso: f64 = c
+                .pressures()
+                .iter()
+                .zip(&m.pn.tet_volume)
+                .map(|(p, v)| p * v)
+                .sum();
+            let scale: f64 = c
+                .pressures()
+                .iter()
+                .zip(&m.pn.tet_volume)
+                .map(|(p, v)| p.abs() * v)
+                .sum();
+            assert!(((fl[0][0] + fl[1][1] + fl[2][2]) / 3.0 - iso).abs() < 1e-12 * scale);
+            assert_eq!(fl[0][1], fl[1][0]);
+        }
+    }
+
+    #[test]
+    fn a_uniform_pressure_stresses_the_mixture_isotropically_by_p_v() {
+        // Σ_j S_j = V δ: the fluid's volume plus every grain's closed surface
+        // (Σ over its caps of R³ ∫ n⊗n dΩ = (4π/3) R³ δ) — the pores tile the cell.
+        for offset in [0.0, 0.37 * L] {
+            let w = world(offset);
+            let mut c = PeriodicPfvCoupling::new(params(None), 2500.0);
+            loads(&mut c, &w);
+            let m = c.mesh.as_ref().unwrap();
+            let ones = vec![1.0; m.stresslet.len()];
+            let t = pressure_stress(&m.stresslet, &ones);
+            let v = w.cell.volume();
+            for a in 0..3 {
+                for b in 0..3 {
+                    let want = if a == b { v } else { 0.0 };
+                    assert!(
+                        (t[a][b] - want).abs() < 1e-12 * v,
+                        "{a}{b}: {:e} vs {want:e}",
+                        t[a][b]
+                    );
+                }
+            }
         }
     }
 
@@ -630,9 +709,13 @@ mod tests {
             (exchanged - expected).abs() < 1e-6 * expected,
             "{exchanged:e} vs {expected:e}"
         );
-        // Dilation is not uniform at the pore scale (V_tet/V_f varies): some force acts.
-        assert!(f.iter().any(|f| norm2(*f) > 0.0));
-        assert!(c.mean_pressure().abs() < 1e-12 * max_abs(c.pressures()));
+        // An affine dilation of the mixture opens every tetrahedron by ε̇ V_tet, exactly what
+        // the exchange brings it: no pressure, no force. (Weighted by fluid volume, as before,
+        // the solid-rich pores were short of fluid and the fluid-rich ones over-fed: pressures
+        // of order η ε̇ d²/k that resist the barostat's own motion.)
+        let fmax = f.iter().map(|f| norm2(*f).sqrt()).fold(0.0, f64::max);
+        let ref_force = 0.01 * rate * 1e-3; // η ε̇ d², N
+        assert!(fmax < 1e-6 * ref_force, "{fmax:e}");
     }
 
     #[test]
