@@ -1,11 +1,11 @@
 //! The time series of a run as CSV: one row per `Sample`, the raw cell state and the
-//! instantaneous rheology, after a `#` provenance line (seed, scene hash, version).
+//! instantaneous rheology (the last column the pore-pressure part of σyy), after a `#` provenance line (seed, scene hash, version).
 
 use super::observables::{derive, primitives, Grains};
 use crate::sim::Sample;
 
 /// Column names, in order.
-pub const COLUMNS: [&str; 22] = [
+pub const COLUMNS: [&str; 23] = [
     "strain",
     "time",
     "mu",
@@ -28,6 +28,7 @@ pub const COLUMNS: [&str; 22] = [
     "mean_overlap",
     "coordination_nonrattler",
     "rattler_fraction",
+    "P_fluid",
 ];
 
 /// The CSV text of `samples`, header first (the run writes its provenance beside it, in
@@ -61,6 +62,8 @@ pub fn to_csv(samples: &[Sample], g: Grains) -> String {
             s.mean_overlap,
             d.coordination_nonrattler,
             d.rattler_fraction,
+            // The pore pressures' part of σyy (PFV; 0 without): a start-up's transient.
+            s.stress_fluid[1][1],
         ];
         let cells: Vec<String> = row.iter().map(|v| format!("{v:e}")).collect();
         out.push_str(&cells.join(","));

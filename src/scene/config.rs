@@ -426,4 +426,7 @@ pub struct PfvConfig {
     pub remesh_displacement: Option<f64>,
     /// K_f, Pa: a compressible fluid (storage V_f/K_f per pore); incompressible when absent.
     pub fluid_bulk_modulus: Option<f64>,
+    /// The periodic cell's drainage: "mean" (the default: drained at its mean pressure) or
+    /// "none" (sealed, undrained: needs `fluid_bulk_modulus`).
+    pub drainage: Option<String>,
 }

@@ -84,8 +84,8 @@ pub const DEFAULT_REMESH_VOLUMETRIC_STRAIN: f64 = 0.05;
 pub const DEFAULT_REMESH_DISPLACEMENT: f64 = 0.1;
 
 /// The PFV coupling of a scene of moving grains: `[pfv]` with `[fluid]` in a wall cell (the
-/// drained top and no-flux sides are the cell's own) or in the periodic cell (one pinned
-/// pore, `fluid::pfv::periodic_coupling`); `pressure_drop` and `axis` (a fixed packing's
+/// drained top and no-flux sides are the cell's own) or in the periodic cell (drained at its
+/// mean or sealed, `pfv.drainage`; `fluid::pfv::periodic_coupling`); `pressure_drop` and `axis` (a fixed packing's
 /// flow) are refused in both; any other cell kind (a bed) is refused.
 pub fn moving_pfv(
     p: Option<&PfvConfig>,
@@ -102,11 +102,27 @@ pub fn moving_pfv(
         return Err(if walled {
             "pfv.pressure_drop and pfv.axis are for fixed packings; a wall cell's fluid drains at its top (p = 0) through no-flux sides".into()
         } else {
-            "pfv.pressure_drop and pfv.axis are for fixed packings; the periodic cell's fluid drains through one pinned pore (p = 0), or is held by pfv.fluid_bulk_modulus".into()
+            "pfv.pressure_drop and pfv.axis are for fixed packings; the periodic cell's fluid is drained at its mean pore pressure (pfv.drainage = \"mean\") or sealed (\"none\")".into()
         });
     }
     let Some(f) = fluid else {
         return Err("pfv needs [fluid] with its viscosity".into());
+    };
+    let sealed = match (p.drainage.as_deref(), walled) {
+        (None, _) => false,
+        (Some(_), true) => {
+            return Err("pfv.drainage is the periodic cell's; a wall cell drains at its top (p = 0)".into())
+        }
+        (Some("mean"), false) => false,
+        (Some("none"), false) => {
+            if p.fluid_bulk_modulus.is_none() {
+                return Err("pfv.drainage = \"none\" (a sealed cell) needs pfv.fluid_bulk_modulus: an incompressible fluid in a sealed cell locks its volume".into());
+            }
+            true
+        }
+        (Some(other), false) => {
+            return Err(format!("pfv.drainage = \"{other}\": expected \"mean\" (drained at the mean pore pressure) or \"none\" (sealed)"))
+        }
     };
     Ok(Some(crate::sim::base::params::PfvParams {
         viscosity: f.viscosity,
@@ -116,6 +132,7 @@ pub fn moving_pfv(
             .unwrap_or(DEFAULT_REMESH_VOLUMETRIC_STRAIN),
         remesh_displacement: p.remesh_displacement.unwrap_or(DEFAULT_REMESH_DISPLACEMENT)
             * particles.diameter,
+        sealed,
     }))
 }
 
@@ -211,6 +228,9 @@ pub fn load(path: &Path) -> Result<FlowScene, SceneError> {
         .ok_or_else(|| err("fluid.density is required".into()))?;
     positive(fluid_density, "fluid.density").map_err(err)?;
     let axis = check_pfv(&cfg.pfv).map_err(err)?;
+    if cfg.pfv.drainage.is_some() {
+        return Err(err("pfv.drainage is the periodic cell's; a flow scene's fluid enters and leaves at its two faces".into()));
+    }
     let domain = BoxDomain { lo, hi };
     let base = path.parent().unwrap_or_else(|| Path::new("."));
     let csv_path = base.join(&cfg.particles.from_file);

@@ -14,6 +14,7 @@ mod pfv_consolidation;
 mod pfv_explicit_limit;
 mod pfv_periodic;
 mod pfv_periodic_shear;
+mod pfv_periodic_startup;
 mod pfv_wall_bias;
 mod stokes_drag;
 mod suspension_boyer_fit;

@@ -70,6 +70,9 @@ pub struct PfvParams {
     pub remesh_volumetric_strain: f64,
     /// Remesh when a particle has moved this far since the last mesh, m.
     pub remesh_displacement: f64,
+    /// The periodic cell is sealed (undrained): no exchange with the surroundings, the mean
+    /// pore pressure follows the fluid's compression (needs `fluid_bulk_modulus`).
+    pub sealed: bool,
 }
 
 /// The grains: one species, or a mixture of `species`.

@@ -54,7 +54,7 @@ use std::path::{Path, PathBuf};
 /// First bytes of every checkpoint file.
 pub const CHECKPOINT_MAGIC: &[u8; 8] = b"RHEOCKPT";
 /// The payload layout version; bump it whenever a saved struct changes.
-pub const CHECKPOINT_FORMAT: u32 = 3;
+pub const CHECKPOINT_FORMAT: u32 = 4;
 /// Header bytes: magic, format, payload length, SHA-256.
 const HEADER_LEN: usize = 8 + 4 + 8 + 32;
 
@@ -106,6 +106,8 @@ struct SavedStress {
     fluid: [[f64; 3]; 3],
     stiffness_yy: f64,
     stiffness_iso: f64,
+    held_stiffness_yy: f64,
+    held_stiffness_iso: f64,
 }
 
 impl From<CouplingStress> for SavedStress {
@@ -116,6 +118,8 @@ impl From<CouplingStress> for SavedStress {
             fluid: c.fluid,
             stiffness_yy: c.stiffness_yy,
             stiffness_iso: c.stiffness_iso,
+            held_stiffness_yy: c.held_stiffness_yy,
+            held_stiffness_iso: c.held_stiffness_iso,
         }
     }
 }
@@ -128,6 +132,8 @@ impl From<SavedStress> for CouplingStress {
             fluid: c.fluid,
             stiffness_yy: c.stiffness_yy,
             stiffness_iso: c.stiffness_iso,
+            held_stiffness_yy: c.held_stiffness_yy,
+            held_stiffness_iso: c.held_stiffness_iso,
         }
     }
 }

@@ -44,6 +44,11 @@ pub struct CouplingStress {
     /// Σ k n_y² l_y² and Σ k |l|² of the coupling's one-step stiffness, N·m.
     pub stiffness_yy: f64,
     pub stiffness_iso: f64,
+    /// The same sums of a stiffness that does not fluctuate with the packing (a sealed
+    /// fluid's bulk modulus): the barostat adds it unsmoothed, so that it holds from the
+    /// first step (smoothed over half a strain, it would lag by orders of magnitude).
+    pub held_stiffness_yy: f64,
+    pub held_stiffness_iso: f64,
 }
 
 impl CouplingStress {
@@ -57,6 +62,8 @@ impl CouplingStress {
         }
         self.stiffness_yy += o.stiffness_yy;
         self.stiffness_iso += o.stiffness_iso;
+        self.held_stiffness_yy += o.held_stiffness_yy;
+        self.held_stiffness_iso += o.held_stiffness_iso;
     }
 
     /// Σ f ⊗ l of every part, N·m.

@@ -414,9 +414,10 @@ impl Pipeline {
                 let s = self.stress(w);
                 let stiffness_yy = self.stiffness_sums().0;
                 self.smoothed_stiffness = b.smooth(self.smoothed_stiffness, stiffness_yy / v, dt);
+                let held = self.coupling_stress.held_stiffness_yy / v;
                 [
                     0.0,
-                    b.strain_rate(s[1][1], self.smoothed_stiffness, w.cell.l[1], phi),
+                    b.strain_rate(s[1][1], self.smoothed_stiffness + held, w.cell.l[1], phi),
                     0.0,
                 ]
             }
@@ -426,10 +427,11 @@ impl Pipeline {
                 let stiffness_iso = self.stiffness_sums().1;
                 self.smoothed_stiffness =
                     b.smooth(self.smoothed_stiffness, stiffness_iso / (3.0 * v), dt);
+                let held = self.coupling_stress.held_stiffness_iso / (3.0 * v);
                 let r = if p < PREP_GAS_FRACTION * b.target {
                     -b.rate_cap
                 } else {
-                    b.strain_rate(p, self.smoothed_stiffness, v.cbrt(), phi)
+                    b.strain_rate(p, self.smoothed_stiffness + held, v.cbrt(), phi)
                 };
                 [r; 3]
             }

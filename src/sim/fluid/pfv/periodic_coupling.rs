@@ -34,6 +34,14 @@
 //!    imposed P is the particle pressure beside the surroundings' fluid pressure, as in
 //!    pressure-imposed rheometry). The lubrication stage carries the films' part.
 //!
+//! Sealed (`[pfv] drainage = "none"`, with `fluid_bulk_modulus`): no exchange and no shift —
+//! the cell is a point of an undrained layer, its volume change compresses or stretches its
+//! own fluid (each pore's storage V_f/(K_f Δt), summed: p̄ V_f/K_f = −∫ Σ dV/dt), so a
+//! dilating packing sucks (p̄ < 0) and a contracting one pressurises (p̄ > 0), and the
+//! barostat's P is the total normal stress, the fluid's p̄ in it. The fluid's stiffness
+//! K_f V/V_f against the barostat's strain goes into its gain as a held (unsmoothed)
+//! stiffness.
+//!
 //! Stability: the fluid forces follow the step's velocities explicitly, a damping F = −C v,
 //! stable for λ Δt < 2 with λ its largest rate. Δt is set before the packing exists, so the
 //! coupling's `explicit_rate` is an a-priori estimate (`DAMPING_OVER_DRAG` × the Kozeny–Carman
@@ -88,6 +96,8 @@ struct Mesh {
     tet_volume: Vec<f64>,
     /// Each pore's S_j: p_j S_j is its part of the mixture stress (`stresslet`), m³.
     stresslet: Vec<Sym>,
+    /// No exchange with the surroundings (`PfvParams::sealed`).
+    sealed: bool,
     /// The fluid forces' largest damping rate λ, 1/s (`damping_rate`).
     damping: f64,
 }
@@ -146,16 +156,21 @@ impl Mesh {
             total += rate;
             volume += v_tet;
         }
-        // Drained at the mean: the cell's net volume change is exchanged with the
-        // surroundings in proportion to each pore's tetrahedron volume (a uniform mixture
-        // dilation ε̇ then leaves every pore without source), and p̄ = 0.
-        let mean_rate = total / volume;
-        for (d, vt) in dvdt.iter_mut().zip(&self.tet_volume) {
-            *d -= vt * mean_rate;
+        if self.sealed {
+            // Sealed: the fluid's own compression takes the volume change (the storage).
+            self.solver.solve(&self.solve_net, 0.0, 0.0, Some(dvdt), p);
+        } else {
+            // Drained at the mean: the cell's net volume change is exchanged with the
+            // surroundings in proportion to each pore's tetrahedron volume (a uniform mixture
+            // dilation ε̇ then leaves every pore without source), and p̄ = 0.
+            let mean_rate = total / volume;
+            for (d, vt) in dvdt.iter_mut().zip(&self.tet_volume) {
+                *d -= vt * mean_rate;
+            }
+            self.solver.solve(&self.solve_net, 0.0, 0.0, Some(dvdt), p);
+            let mean = self.fluid_mean(p);
+            p.iter_mut().for_each(|p| *p -= mean);
         }
-        self.solver.solve(&self.solve_net, 0.0, 0.0, Some(dvdt), p);
-        let mean = self.fluid_mean(p);
-        p.iter_mut().for_each(|p| *p -= mean);
         grain_forces(&self.pn, lat, [0.0; 3], p, force);
         total
     }
@@ -289,6 +304,7 @@ impl PeriodicPfvCoupling {
             fluid_total,
             tet_volume: vec![0.0; pn.pores()],
             stresslet,
+            sealed: self.params.sealed,
             ids,
             x0,
             r,
@@ -511,8 +527,22 @@ impl Coupling for PeriodicPfvCoupling {
             *f = [f[0] + a[0], f[1] + a[1], f[2] + a[2]];
         }
         // The pore pressures' part: the fluid's own (p̄ = 0) and their stresslet on the grains.
+        // Sealed, the fluid stiffens the cell against the barostat's strain: dp̄ = K_f dV/V_f,
+        // so ∂σyy/∂εyy = K_f V/V_f and the mean pressure's ∂p/∂ε = 3 K_f V/V_f (in the sums'
+        // units, N·m: × V, and × 3V for the isotropic one, as Σ k n_y² l_y² and Σ k |l|²).
+        let (held_stiffness_yy, held_stiffness_iso) =
+            match (m.sealed, self.params.fluid_bulk_modulus) {
+                (true, Some(kf)) => {
+                    let v = w.cell.volume();
+                    let k = kf * v / m.fluid_total;
+                    (k * v, 9.0 * k * v)
+                }
+                _ => (0.0, 0.0),
+            };
         self.stress = CouplingStress {
             fluid: pressure_stress(&m.stresslet, &self.p),
+            held_stiffness_yy,
+            held_stiffness_iso,
             ..CouplingStress::default()
         };
     }
@@ -574,6 +604,7 @@ mod tests {
             fluid_bulk_modulus: bulk,
             remesh_volumetric_strain: 0.05,
             remesh_displacement: 1.0e-4,
+            sealed: false,
         }
     }
 
@@ -716,6 +747,58 @@ mod tests {
         let fmax = f.iter().map(|f| norm2(*f).sqrt()).fold(0.0, f64::max);
         let ref_force = 0.01 * rate * 1e-3; // η ε̇ d², N
         assert!(fmax < 1e-6 * ref_force, "{fmax:e}");
+    }
+
+    #[test]
+    fn a_sealed_cell_stores_its_volume_change_in_the_fluid() {
+        // Backward Euler on the storage, summed over the pores (the throat fluxes cancel):
+        // Σ V_f,i (p_i − p_i⁻)/(K_f Δt) = −Σ dV_i/dt, so from rest one step of an affine
+        // dilation at ε̇ gives p̄ = −K_f Δt ε̇ V / V_f (each pore opens by ε̇ V_tet but
+        // stores by V_f: the throats even it out only in part), and the barostat sees the
+        // fluid's stiffness.
+        let kf = 1.0e6;
+        let mut w = world(0.0);
+        let mut c = PeriodicPfvCoupling::new(
+            PfvParams {
+                sealed: true,
+                ..params(Some(kf))
+            },
+            2500.0,
+        );
+        loads(&mut c, &w);
+        assert!(
+            max_abs(c.pressures()) < 1e-12,
+            "at rest: {:e}",
+            max_abs(c.pressures())
+        );
+        let (dt, rate): (f64, f64) = (1.0e-6, 0.5);
+        let s = (rate * dt).exp();
+        w.cell.l[1] *= s;
+        w.pos.iter_mut().for_each(|p| p[1] *= s);
+        loads(&mut c, &w);
+        let m = c.mesh.as_ref().unwrap();
+        let v = w.cell.volume();
+        let expected = -kf * dt * rate * v / m.fluid_total;
+        let mean = c.mean_pressure();
+        assert!(
+            (mean / expected - 1.0).abs() < 1e-6,
+            "{mean:e} vs {expected:e}"
+        );
+        assert!(
+            c.pressures().iter().all(|p| *p < 0.0),
+            "a dilation sucks in every pore"
+        );
+        let held = c.stress().held_stiffness_yy / v;
+        assert!((held / (kf * v / m.fluid_total) - 1.0).abs() < 1e-12);
+        // Drained at the mean, the same dilation leaves no pressure at all.
+        let mut w = world(0.0);
+        let mut d = PeriodicPfvCoupling::new(params(Some(kf)), 2500.0);
+        loads(&mut d, &w);
+        w.cell.l[1] *= s;
+        w.pos.iter_mut().for_each(|p| p[1] *= s);
+        loads(&mut d, &w);
+        assert!(max_abs(d.pressures()) < 1e-9 * expected.abs());
+        assert_eq!(d.stress().held_stiffness_yy, 0.0);
     }
 
     #[test]
