@@ -45,13 +45,20 @@ fn agree(a: (f64, f64), b: (f64, f64)) -> bool {
 
 /// Steady μ and φ of 100 grains over strains 1.5–3 with and without PFV (about 4 min: the
 /// PFV run costs ~19× the lubricated step at a third of its Δt, `bench_pfv_periodic`).
-/// Measured 2026-12-24: lubrication only μ = 1.154 ± 0.038, φ = 0.4457 ± 0.0020 (and
-/// μ = 1.167 ± 0.072, φ = 0.4470 ± 0.0018 at the PFV run's Δt); with PFV μ = 1.041 ± 0.044,
-/// φ = 0.4270 ± 0.0027: μ within 2σ, φ not (5.5σ: the pore pressures of the non-affine
-/// volume changes dilate the packing by 0.019). Seed 000's claim is not reproduced here yet;
-/// ignored until that is understood.
+/// Measured 2026-12-25 (exchange weighted by tetrahedron volume, the pressures' stresslet in
+/// the barostat's stress): lubrication only μ = 1.154 ± 0.038, φ = 0.4457 ± 0.0020; with
+/// PFV μ = 1.058 ± 0.043, φ = 0.4328 ± 0.0009, P_fluid = −0.78 Pa (the same with
+/// `remesh_displacement` 0.02: μ = 1.056, φ = 0.4329). 300 grains over strains 2–8
+/// (`count = 300`, `strain = 8.0`, `steady_strain = 2.0`; 12 s and 21 min): lubrication only
+/// μ = 1.183 ± 0.037, φ = 0.4510 ± 0.0027; with PFV μ = 1.150 ± 0.025, φ = 0.4377 ± 0.0022.
+/// μ agrees; φ is 0.013 (3 %) lower with PFV at both sizes (3.8σ at 300 grains), as if the
+/// pore pressures added about a quarter to the viscous resistance (Boyer's φ(Iv) at
+/// Iv ≈ 0.125 instead of 0.1). The granular temperature is lower with PFV (1.45e-5 against
+/// 1.65e-5 m²/s² at 300 grains) and the fastest fluid mode has λΔt ≈ 0.4, so the explicit
+/// coupling does not agitate the packing. Seed 000's "marginal" is not reproduced to these
+/// error bars; ignored until it is understood.
 #[test]
-#[ignore = "long (~4 min); fails on φ (0.427 ± 0.003 with PFV vs 0.446 ± 0.002), see the doc"]
+#[ignore = "long (~4 min); fails on φ (0.433 ± 0.001 with PFV vs 0.446 ± 0.002), see the doc"]
 fn suspension_shear_with_pfv_reaches_the_lubrication_only_mu_and_phi() {
     let dry = steady("pfv_periodic_dry", &scene(100, 3.0, 1.5, false));
     let wet = steady("pfv_periodic_wet", &scene(100, 3.0, 1.5, true));
