@@ -36,5 +36,6 @@ pub mod periodic_network;
 pub mod permeability;
 pub mod slab_walls;
 pub mod solve;
+pub mod stresslet;
 pub mod tracking;
 pub mod volume_rate;
