@@ -117,6 +117,7 @@ fn coupled_pressures(x: &[[f64; 3]], r: &[f64], v: &[[f64; 3]]) -> Vec<f64> {
         fluid_bulk_modulus: None,
         remesh_volumetric_strain: 0.05,
         remesh_displacement: 1.0e-4,
+        sealed: false,
     });
     let (mut f, mut t) = (vec![[0.0; 3]; x.len()], vec![[0.0; 3]; x.len()]);
     c.probe_timesteps();
