@@ -275,10 +275,17 @@ fn consolidate(count: usize) -> Consolidation {
 /// (no-flux x and z faces): U = 0.197, 0.582, 0.772 against 0.252, 0.504, 0.764 (worst 0.078,
 /// bound 0.1); on 2026-12-25 with the mesh periodic in x and z (k = 1.9806e-9 m² on it against
 /// 1.9854e-9 on the box mesh): U = 0.200, 0.615, 0.814 (worst 0.111 at T = 0.2: the drainage
-/// runs further ahead of Terzaghi, see below). The pressure profile itself decays about twice as fast as
-/// Terzaghi's with that M (p/Δσ = 0.27 against 0.55 at mid-depth at T = 0.2): the packing's
-/// modulus over the first milliseconds is stiffer than its drained one (the settlement goes
-/// on at p ≈ 0 — skeleton creep), so the profile is printed and not asserted.
+/// runs further ahead of Terzaghi, see below). The pressure profile itself decays two to three
+/// times as fast as Terzaghi's with that M (p/Δσ = 0.27 against 0.55 at mid-depth at T = 0.2),
+/// so it is printed and not asserted. Why (probe runs of 2026-12-25 at η = 0.1, 0.5 and 1 Pa·s,
+/// box mesh): the dry packing does not creep (it settles in ≈ 400 steps and holds), but this
+/// 7-grain column is not a clean Terzaghi column — at η = 0.1 the wave crossing is 1/7 of
+/// H²/c_v and the load has not reached the fluid at T = 0.01 (p̄ = 0.015 Δσ); at η = 0.5
+/// (ratio 35) the heavy top wall decelerating on the undrained mixture overshoots the bottom's
+/// pore pressure to 1.30 Δσ at T = 0.01, and the top third drains far ahead of the series
+/// (at T = 0.1, bottom → top: 0.35, 0.34, 0.30, 0.18, 0.05, 0.005 against 0.86 … 0.12); the
+/// wet final settlement is 0.76 of the dry one (the dry step's overshoot compacts it). A profile
+/// test needs a thicker layer and a load without the wall's overshoot.
 #[test]
 fn a_loaded_saturated_packing_drains_on_terzaghis_time_scale() {
     let c = consolidate(300);
