@@ -9,8 +9,8 @@
 //! mean pore pressure p̄ is the surroundings' (0). (The drainage of a point of the continuum is
 //! smooth at the cell's scale: a uniform dilation ε̇ of the mixture opens each pore by
 //! ε̇ V_tet and is fed that, so the barostat's affine motion makes no pore pressure; weighted
-//! by fluid volume, the solid-rich pores were underfed and the fluid-rich ones over-fed.) What acts on the grains is the pressure field of
-//! the local, non-affine volume changes. Why not one pinned pore as the drain (a point sink per
+//! by fluid volume, the solid-rich pores were underfed and the fluid-rich ones over-fed.)
+//! What acts on the grains is the pressure field of the local, non-affine volume changes. Why not one pinned pore as the drain (a point sink per
 //! cell): its mean pressure answers the barostat's ε̇ instantly, p̄ ≈ C ε̇ with C ~ η L²/k,
 //! and the explicit barostat then sees a stress that flips sign with its own rate each step —
 //! tried on `shear_suspension_pfv.toml` (η = 1 Pa·s, 300 grains), L_y alternated between two
@@ -40,7 +40,8 @@
 //! dilating packing sucks (p̄ < 0) and a contracting one pressurises (p̄ > 0), and the
 //! barostat's P is the total normal stress, the fluid's p̄ in it. The fluid's stiffness
 //! K_f V/V_f against the barostat's strain goes into its gain as a held (unsmoothed)
-//! stiffness.
+//! stiffness. A new mesh carries the pressures over through the grains (`carry_pressures`),
+//! which keeps p̄ — the fluid's stored volume — only approximately.
 //!
 //! Stability: the fluid forces follow the step's velocities explicitly, a damping F = −C v,
 //! stable for λ Δt < 2 with λ its largest rate. Δt is set before the packing exists, so the
