@@ -21,7 +21,9 @@
 //! K is smoothed by an exponential moving average of time constant `stiffness_smoothing`
 //! (half a unit of strain in shear): with the instantaneous K the time average of ε̇ = 0 would
 //! hold (σ − σ*)/√K at zero, and since K and σ fluctuate together the plain mean of σ would sit
-//! a few per cent below σ*.
+//! a few per cent below σ*. A coupling's held stiffness (a sealed fluid's bulk modulus,
+//! `CouplingStress::held_stiffness_yy`) does not fluctuate with the packing and is added to
+//! the smoothed K as it is (`pipeline::control_rates`).
 //!
 //! During shear the controlled axis is y (σyy = P, the stress on the shear plane); during
 //! preparation all three axes follow the mean pressure p = tr σ / 3.
