@@ -17,7 +17,6 @@
 
 use rheocal::scene::parse;
 use rheocal::sim::engine::simulation::Simulation;
-use rheocal::sim::fluid::pfv::coupling::PfvCoupling;
 use std::path::Path;
 
 /// The slope b of p = a + b (x/Lx − ½) by least squares over slabs at centres x/Lx.
@@ -43,11 +42,7 @@ fn the_sheared_wall_cell_has_no_pressure_trend_along_the_flow() {
     let mut slopes = Vec::new();
     for round in 0..rounds {
         sim.shear_speed(150).expect("shear");
-        let c = sim
-            .coupling("pfv")
-            .and_then(|c| c.as_any())
-            .and_then(|a| a.downcast_ref::<PfvCoupling>())
-            .expect("the pfv coupling");
+        let c = crate::pfv_consolidation::pfv(&sim);
         let d = c.domain().expect("a mesh");
         let (mut pv, mut vv) = (vec![0.0; bins], vec![0.0; bins]);
         for ((p, v), x) in c

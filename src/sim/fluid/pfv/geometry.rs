@@ -32,6 +32,16 @@ impl Corner {
     }
 }
 
+/// The facet normal `normal` turned to point out of the pore whose vertex opposite the facet
+/// lies `away` from the facet (`away`: that vertex minus a facet vertex).
+pub fn out_of_pore(normal: V3, away: V3) -> V3 {
+    if dot(normal, away) > 0.0 {
+        scale(normal, -1.0)
+    } else {
+        normal
+    }
+}
+
 /// The angle at `a` of triangle a, b, c.
 pub fn angle_at(a: V3, b: V3, c: V3) -> f64 {
     let (u, v) = (sub(b, a), sub(c, a));

@@ -8,8 +8,8 @@
 
 use super::clip::Polyhedron;
 use super::domain::{Axis, BoxDomain};
-use super::geometry::{facet_geometry, solid_angle, Corner};
-use crate::sim::base::vec3::{dot, scale, sub, V3};
+use super::geometry::{facet_geometry, out_of_pore, solid_angle, Corner};
+use crate::sim::base::vec3::{scale, sub, V3};
 
 /// No pore / no neighbour.
 pub const NO_PORE: u32 = u32::MAX;
@@ -170,11 +170,7 @@ pub fn build_with_faces(
             net.facets += 1;
             // m: out of t, i.e. away from t's vertex opposite the facet.
             let away = sub(corner(tet[f]).x(), corner(fv[0]).x());
-            let m = if dot(g.normal, away) > 0.0 {
-                scale(g.normal, -1.0)
-            } else {
-                g.normal
-            };
+            let m = out_of_pore(g.normal, away);
             let mut push = |pore: u32, tet: &[u32; 4], sign: f64| {
                 let a = &mut acc[pore as usize];
                 for k in 0..3 {

@@ -36,10 +36,10 @@
 //! (`PoreKind::Outlet`); the ghost layer is checked along x and z only.
 
 use super::clip::Polyhedron;
-use super::geometry::{facet_geometry, wall_pore_centre, Corner};
+use super::geometry::{facet_geometry, out_of_pore, wall_pore_centre, Corner};
 use super::network::{fluid_volume, Network, PoreKind, Throat};
 use super::slab_walls::{SlabWalls, TOP};
-use crate::sim::base::vec3::{dot, norm2, scale, sub, V3};
+use crate::sim::base::vec3::{norm2, scale, sub, V3};
 use std::collections::HashMap;
 
 /// The first ghost layer, in largest grain diameters: a tetrahedron of a packing spans about
@@ -386,11 +386,7 @@ fn try_build(
             let g = facet_geometry(fv.map(corner), c_t, Some(centre(u)), &planes);
             net.facets += 1;
             let away = sub(corner(tet[f]).x(), corner(fv[0]).x());
-            let m = if dot(g.normal, away) > 0.0 {
-                scale(g.normal, -1.0)
-            } else {
-                g.normal
-            };
+            let m = out_of_pore(g.normal, away);
             for k in 0..3 {
                 add_to(&mut acc[slots[k]], scale(m, g.vertex_share[k]));
             }
