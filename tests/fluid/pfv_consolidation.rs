@@ -2,10 +2,19 @@
 //! in the wall cell, drained at the top and sealed at the bottom, under a sudden load step
 //! Δσ on the top wall. The fluid first carries the load (p ≈ Δσ) and drains on the time
 //! scale H²/c_v, c_v = k M/η, with k the packing's permeability (the coupling's own network,
-//! periodic in x and z, along y between its walls) and M its constrained modulus (measured: the drained settlement of the same packing under
-//! the same step, dry). The pressure profile is compared with Terzaghi's series
+//! periodic in x and z, along y between its walls) and M its constrained modulus (measured:
+//! the drained settlement of the same packing under the same step, dry). The pressure profile
+//! is compared with Terzaghi's series
 //! p(z, t) = Σ_m 4Δσ/((2m+1)π) sin((2m+1)π z/(2H)) exp(−(2m+1)² π² c_v t/(4H²)),
 //! z the distance from the drained face, at three times.
+//!
+//! Terzaghi's skeleton is elastic. A granular packing loaded past the stress it was prepared
+//! at is not: it rearranges, and at constant volume (undrained) a dense packing dilates, so
+//! the fluid takes less than the step. The packing is therefore preloaded dry to 1.4 P0 and
+//! unloaded (overconsolidated, as a soil sample is before an elastic consolidation test),
+//! rested dry until its rebound has finished (a still-swelling packing, saturated, holds a
+//! suction of −0.2 Δσ that decays on the same time scale and reads as a missing fifth of the
+//! pressure), and only then saturated (`Simulation::saturate_from`) and loaded.
 
 use rheocal::scene::parse;
 use rheocal::sim::engine::simulation::Simulation;
@@ -23,18 +32,55 @@ use std::path::Path;
 pub(crate) const P0: f64 = 1000.0;
 pub(crate) const STEP: f64 = 200.0;
 const ETA: f64 = 0.1;
-/// Largest |U − U_Terzaghi| at the three times (see the test's doc: 0.078 on the box mesh,
-/// 0.111 on the periodic one; the bound was 0.1 before the mesh was periodic).
-const SETTLEMENT_TOLERANCE: f64 = 0.125;
+/// The preload before the test, Pa over P0 (an overconsolidation ratio of 1.4).
+const PRELOAD: f64 = 400.0;
+/// Dry steps of rest at P0 after the unloading: with 4000 the saturated packing still read
+/// −0.22 Δσ at the bottom 200 steps after saturation, with 20000 +0.02, with 80000 +0.001.
+const REST_STEPS: u64 = 80_000;
+/// Largest |p/Δσ − Terzaghi| over six depths at T = 0.05, 0.2, 0.5 (measured 0.158, see the
+/// test's doc).
+const PROFILE_TOLERANCE: f64 = 0.2;
+/// Largest |U − U_Terzaghi| at the three times (measured 0.031).
+const SETTLEMENT_TOLERANCE: f64 = 0.06;
 /// The wet run's Δt is the contact one over this.
 const DT_DIVISOR: f64 = 2.0;
 
-/// The scene of `count` grains, saturated with a fluid of viscosity `wet` (Pa·s) or dry.
-fn scene(count: usize, wet: Option<f64>) -> String {
+/// A wall-cell layer: its grains, the initial gap (mean diameters) and the contact stiffness
+/// over P0 d.
+#[derive(Clone, Copy)]
+pub(crate) struct Layer {
+    pub count: usize,
+    pub gap: f64,
+    pub stiffness_ratio: f64,
+}
+
+/// The thin layer the explicit-limit test runs on: 300 grains, about seven high.
+pub(crate) const THIN: Layer = Layer {
+    count: 300,
+    gap: 8.0,
+    stiffness_ratio: 1.0e4,
+};
+
+/// The consolidation test's layer: 800 grains, about 18 high, contacts soft enough
+/// (k_n = 10³ P0 d) that the step's elastic strain (≈ 8e-4) is well above the grains'
+/// rearrangements (≈ 1e-3 d at 10⁴).
+const THICK: Layer = Layer {
+    count: 800,
+    gap: 24.0,
+    stiffness_ratio: 1.0e3,
+};
+
+/// The scene of `layer`, saturated with a fluid of viscosity `wet` (Pa·s) or dry.
+fn scene(layer: Layer, wet: Option<f64>) -> String {
     let fluid = match wet {
         Some(eta) => format!("[fluid]\nviscosity = {eta}\ndensity = 1000.0\n\n[pfv]\n"),
         None => String::new(),
     };
+    let Layer {
+        count,
+        gap,
+        stiffness_ratio,
+    } = layer;
     format!(
         r#"[particles]
 count = {count}
@@ -44,13 +90,13 @@ density = 2500.0
 
 [contact]
 model = "linear"
-stiffness_ratio = 1.0e4
+stiffness_ratio = {stiffness_ratio:e}
 restitution = 0.5
 friction = 0.5
 
 [cell]
 kind = "wall-shear"
-gap = 8.0
+gap = {gap:.1}
 wall_particle_diameter = 2.0e-3
 size_xz = [6.0, 6.0]
 
@@ -67,14 +113,15 @@ threads = 1
     )
 }
 
-pub(crate) fn prepared(count: usize, wet: bool) -> Simulation {
-    prepared_with(count, wet.then_some(ETA))
+/// The scene of `layer` built (not prepared).
+fn built(layer: Layer, wet: Option<f64>) -> Simulation {
+    let s = parse(&scene(layer, wet), "consolidation.toml", Path::new(".")).expect("scene");
+    Simulation::new(s.params()).expect("simulation")
 }
 
-/// The prepared scene with a fluid of viscosity `wet` (Pa·s), or dry.
+/// The thin layer prepared, with a fluid of viscosity `wet` (Pa·s), or dry.
 pub(crate) fn prepared_with(count: usize, wet: Option<f64>) -> Simulation {
-    let s = parse(&scene(count, wet), "consolidation.toml", Path::new(".")).expect("scene");
-    let mut sim = Simulation::new(s.params()).expect("simulation");
+    let mut sim = built(Layer { count, ..THIN }, wet);
     sim.prepare().expect("prepare");
     sim
 }
@@ -146,27 +193,93 @@ pub(crate) fn pfv(sim: &Simulation) -> &PfvCoupling {
 struct Consolidation {
     /// Worst |U − U_Terzaghi| at the three times.
     settlement: f64,
-    /// Worst |p/Δσ − Terzaghi| over the profiles (reported, see the test).
+    /// Worst |p/Δσ − Terzaghi| over the profiles.
     profile: f64,
-    /// The lowest p/Δσ in the lower half at T = 0.05 (the undrained response, ≈ 1).
+    /// The lowest p/Δσ in the lower half at T = 0.01 (the undrained response, ≈ 1).
     undrained: f64,
+    /// The factor on c_v that fits the three profiles best (least squares; 1 is k M/η).
+    fitted_cv: f64,
+    /// M of the middle of the layer over M.
+    interior_over_m: f64,
 }
 
-/// Run the consolidation of `count` grains.
-fn consolidate(count: usize) -> Consolidation {
-    // M from the dry packing's drained settlement under the same step.
-    let mut dry = prepared(count, false);
+/// Each grain's global id and height.
+fn grain_heights(sim: &Simulation) -> Vec<(u32, f64)> {
+    let w = sim.world();
+    (0..w.len())
+        .filter(|&i| w.kind[i] == GRAIN)
+        .map(|i| (w.id[i], w.pos[i][1]))
+        .collect()
+}
+
+/// The compressive strain of the middle 60 % of the layer between two snapshots: minus the
+/// least-squares slope of the grains' displacement against their height there.
+fn interior_strain(before: &[(u32, f64)], after: &[(u32, f64)]) -> f64 {
+    let now: std::collections::HashMap<u32, f64> = after.iter().cloned().collect();
+    let (lo, hi) = before
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (_, y)| {
+            (a.min(*y), b.max(*y))
+        });
+    let (a, b) = (lo + 0.2 * (hi - lo), hi - 0.2 * (hi - lo));
+    let pts: Vec<(f64, f64)> = before
+        .iter()
+        .filter(|(_, y)| (a..b).contains(y))
+        .map(|(id, y)| (*y, now[id] - y))
+        .collect();
+    let n = pts.len() as f64;
+    let (my, mu) = (
+        pts.iter().map(|p| p.0).sum::<f64>() / n,
+        pts.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let sxy: f64 = pts.iter().map(|p| (p.0 - my) * (p.1 - mu)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - my).powi(2)).sum();
+    -sxy / sxx
+}
+
+/// Preload the dry packing to P0 + `PRELOAD` and back in ten steps each way, then rest it at
+/// P0 for `REST_STEPS`.
+fn overconsolidate(sim: &mut Simulation) {
+    for r in (1..=10).chain((0..10).rev()) {
+        sim.load_top_wall(P0 + PRELOAD * r as f64 / 10.0, 400)
+            .expect("preload");
+        if r == 10 {
+            sim.load_top_wall(P0 + PRELOAD, 4000).expect("preload");
+        }
+    }
+    sim.load_top_wall(P0, REST_STEPS).expect("rest");
+}
+
+/// Terzaghi's profile at `bins` depths (the bins' middles, bottom to top) at T.
+fn series(bins: usize, t: f64) -> Vec<f64> {
+    (0..bins)
+        .map(|b| terzaghi(1.0 - (b as f64 + 0.5) / bins as f64, t))
+        .collect()
+}
+
+/// Run the consolidation of `layer`.
+fn consolidate(layer: Layer) -> Consolidation {
+    let mut dry = built(layer, None);
+    dry.prepare().expect("prepare");
+    overconsolidate(&mut dry);
+    let mut wet = built(layer, Some(ETA));
+    wet.saturate_from(&dry).expect("saturate");
+    // M from the dry packing's drained settlement under the same step, ramped in twenty
+    // steps (a sudden step on the dry packing overshoots and settles 25 % further).
     let lay = dry.wall_layout().expect("walls");
     let chunk = 200;
     let before = mean_top(&mut dry, P0, 20, chunk);
-    mean_top(&mut dry, P0 + STEP, 40, chunk);
+    let heights = grain_heights(&dry);
+    for r in 1..=20 {
+        dry.load_top_wall(P0 + STEP * r as f64 / 20.0, 400)
+            .expect("load");
+    }
+    mean_top(&mut dry, P0 + STEP, 20, chunk);
     let after = mean_top(&mut dry, P0 + STEP, 20, chunk);
     let gap = before - lay.bottom_y - lay.diameter;
     let modulus = STEP * gap / (before - after);
+    let interior = STEP / interior_strain(&heights, &grain_heights(&dry));
     // k of the grains between the walls, along y.
-    let mut wet = prepared(count, true);
-    let dt = wet.timestep() / DT_DIVISOR;
-    wet.set_timestep(dt).expect("timestep");
     let w = wet.world();
     let (mut x, mut r) = (Vec::new(), Vec::new());
     for i in 0..w.len() {
@@ -217,80 +330,109 @@ fn consolidate(count: usize) -> Consolidation {
     // highest grain top (the porous piston).
     let (bottom, h) = (domain.lo[1], domain.size()[1]);
     let t_c = h * h / cv;
+    let dt = wet.timestep() / DT_DIVISOR;
+    wet.set_timestep(dt).expect("timestep");
+    let rho_mix = 2500.0 * 0.6 + 1000.0 * 0.4;
     println!(
-        "N = {count}: M = {modulus:.4e} Pa, k = {k:.4e} m², c_v = {cv:.4e} m²/s, H = {h:.4e} m, H²/c_v = {t_c:.4e} s = {:.0} steps",
-        t_c / dt
+        "N = {}: M = {modulus:.4e} Pa, k = {k:.4e} m², c_v = {cv:.4e} m²/s, H = {h:.4e} m, H²/c_v = {t_c:.4e} s = {:.0} steps = {:.0} wave crossings",
+        layer.count,
+        t_c / dt,
+        t_c / (h / (modulus / rho_mix).sqrt())
     );
-    let mut worst: f64 = 0.0;
-    let mut worst_u: f64 = 0.0;
-    let mut undrained = f64::INFINITY;
+    let (mut worst, mut worst_u, mut undrained) = (0.0f64, 0.0f64, f64::INFINITY);
     let mut t = 0.0;
     let top0 = top_y(&wet);
-    let bins = 5;
-    for tv in [0.05, 0.2, 0.5] {
+    let bins = 6;
+    let mut measured = Vec::new();
+    for tv in [0.01, 0.05, 0.2, 0.5] {
         let steps = ((tv * t_c - t) / dt).round() as u64;
         wet.load_top_wall(P0 + STEP, steps).expect("consolidate");
         t += steps as f64 * dt;
         let c = pfv(&wet);
-        assert_eq!(
-            c.domain(),
-            Some(domain),
-            "the network's box is the grains' box"
-        );
-        let p = profile(c, bottom, bottom + h, bins);
-        for (b, pb) in p.iter().enumerate() {
-            // z from the drained face (the top) to the bin's middle, over H.
-            let z = 1.0 - (b as f64 + 0.5) / bins as f64;
-            let exact = terzaghi(z, cv * t / (h * h));
-            println!(
-                "T = {:.3}: z/H = {z:.2}: p/Δσ = {:.3} (Terzaghi {exact:.3})",
-                cv * t / (h * h),
-                pb / STEP
-            );
-            worst = worst.max((pb / STEP - exact).abs());
-            if tv == 0.05 && z > 0.5 {
-                undrained = undrained.min(pb / STEP);
-            }
+        let p: Vec<f64> = profile(c, bottom, bottom + h, bins)
+            .iter()
+            .map(|p| p / STEP)
+            .collect();
+        let tt = cv * t / (h * h);
+        let exact = series(bins, tt);
+        println!("T = {tt:.3}: p/Δσ bottom → top {p:.3?}, Terzaghi {exact:.3?}");
+        if tv == 0.01 {
+            undrained = p[..bins / 2].iter().cloned().fold(f64::INFINITY, f64::min);
+            continue;
+        }
+        for (a, b) in p.iter().zip(&exact) {
+            worst = worst.max((a - b).abs());
         }
         let settled = (top0 - top_y(&wet)) / (before - after);
-        let exact = terzaghi_settlement(cv * t / (h * h));
+        let exact_u = terzaghi_settlement(tt);
         println!(
-            "T = {:.3}: settlement over the dry one U = {settled:.3} (Terzaghi {exact:.3})",
-            cv * t / (h * h)
+            "T = {tt:.3}: settlement over the dry one U = {settled:.3} (Terzaghi {exact_u:.3})"
         );
-        worst_u = worst_u.max((settled - exact).abs());
+        worst_u = worst_u.max((settled - exact_u).abs());
+        measured.push((tt, p));
     }
+    // The c_v factor that fits the profiles best, by golden section on [0.25, 4].
+    let misfit = |f: f64| -> f64 {
+        measured
+            .iter()
+            .map(|(tt, p)| {
+                let e = series(bins, f * tt);
+                p.iter().zip(&e).map(|(a, b)| (a - b).powi(2)).sum::<f64>()
+            })
+            .sum()
+    };
+    let (mut a, mut b) = (0.25f64.ln(), 4.0f64.ln());
+    let g = 0.5 * (5.0f64.sqrt() - 1.0);
+    for _ in 0..60 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if misfit(c.exp()) < misfit(d.exp()) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let fitted_cv = (0.5 * (a + b)).exp();
+    println!(
+        "M of the middle 60 % of the layer (the grains' displacements) = {interior:.4e} Pa = {:.2} M; the profiles' c_v = {:.2} × k M_middle/η",
+        interior / modulus,
+        fitted_cv * modulus / interior
+    );
     Consolidation {
         settlement: worst_u,
         profile: worst,
         undrained,
+        fitted_cv,
+        interior_over_m: interior / modulus,
     }
 }
 
-/// 300 grains, H ≈ 7.4 d, about 3400 steps per H²/c_v (η = 0.1 Pa·s, Δt half the contact
-/// one): the fluid first carries the step (p ≥ 0.85 Δσ in the lower half at T = 0.05) and the
-/// settlement follows Terzaghi's U(T) within `SETTLEMENT_TOLERANCE` at T = 0.05, 0.2 and 0.5.
-/// The tolerance: the layer is seven grains high (the slab, and so H, is set by single grains
-/// at its faces) and M is the drained modulus — measured on 2026-12-24 with the box mesh
-/// (no-flux x and z faces): U = 0.197, 0.582, 0.772 against 0.252, 0.504, 0.764 (worst 0.078,
-/// bound 0.1); on 2026-12-25 with the mesh periodic in x and z (k = 1.9806e-9 m² on it against
-/// 1.9854e-9 on the box mesh): U = 0.200, 0.615, 0.814 (worst 0.111 at T = 0.2: the drainage
-/// runs further ahead of Terzaghi, see below). The pressure profile itself decays two to three
-/// times as fast as Terzaghi's with that M (p/Δσ = 0.27 against 0.55 at mid-depth at T = 0.2),
-/// so it is printed and not asserted. Why (probe runs of 2026-12-25 at η = 0.1, 0.5 and 1 Pa·s,
-/// box mesh): the dry packing does not creep (it settles in ≈ 400 steps and holds), but this
-/// 7-grain column is not a clean Terzaghi column — at η = 0.1 the wave crossing is 1/7 of
-/// H²/c_v and the load has not reached the fluid at T = 0.01 (p̄ = 0.015 Δσ); at η = 0.5
-/// (ratio 35) the heavy top wall decelerating on the undrained mixture overshoots the bottom's
-/// pore pressure to 1.30 Δσ at T = 0.01, and the top third drains far ahead of the series
-/// (at T = 0.1, bottom → top: 0.35, 0.34, 0.30, 0.18, 0.05, 0.005 against 0.86 … 0.12); the
-/// wet final settlement is 0.76 of the dry one (the dry step's overshoot compacts it). A profile
-/// test needs a thicker layer and a load without the wall's overshoot.
+/// 800 grains, H ≈ 18 d, overconsolidated and rested dry, then saturated (η = 0.1 Pa·s) and
+/// loaded by a step of 0.2 P0: about 34000 steps and 43 wave crossings per H²/c_v. Measured
+/// on 2026-12-25 (six depths, bottom to top):
+/// - the fluid takes the step: p/Δσ = 1.011, 1.011, 1.009 in the lower half at T = 0.01;
+/// - the settlement follows Terzaghi's U(T): 0.277, 0.512, 0.733 against 0.252, 0.504,
+///   0.764 at T = 0.05, 0.2, 0.5 (worst 0.031);
+/// - the profile runs ahead of the series with M, the whole layer's modulus from the top
+///   wall's settlement (bottom depth 0.963, 0.620, 0.250 against 0.996, 0.766, 0.368; worst
+///   0.158 Δσ); the c_v that fits the three profiles best is 1.47 × k M/η;
+/// - the grains' displacements show why: the middle 60 % of the layer is stiffer than the
+///   whole (M_middle = 1.62 M), and the contacts with the bottom wall particles take a fifth
+///   of the settlement (2.2 of 10.9 µm). With M_middle the profiles' c_v is 0.90 × k M/η:
+///   the pressure diffuses through the bulk, at the bulk's c_v within 10 %.
+///
+/// Before (a 300-grain, 7-high layer at k_n = 10⁴ P0 d, loaded as prepared): the profile
+/// decayed two to three times as fast as the series. That layer was loaded past its
+/// preparation stress (rearranging, not elastic), and its M from the wall settlement was
+/// dominated by the soft contacts with the walls (its interior strain gave an M 3.3× higher).
 #[test]
 fn a_loaded_saturated_packing_drains_on_terzaghis_time_scale() {
-    let c = consolidate(300);
+    let c = consolidate(THICK);
+    println!(
+        "worst |U − U_Terzaghi| = {:.3}, worst |p/Δσ − Terzaghi| = {:.3}, undrained p/Δσ = {:.3}, best-fitting c_v = {:.2} × k M/η",
+        c.settlement, c.profile, c.undrained, c.fitted_cv
+    );
     assert!(
-        c.undrained > 0.85,
+        (c.undrained - 1.0).abs() < 0.05,
         "undrained response p/Δσ = {}",
         c.undrained
     );
@@ -299,5 +441,49 @@ fn a_loaded_saturated_packing_drains_on_terzaghis_time_scale() {
         "worst |U − U_Terzaghi| = {}",
         c.settlement
     );
-    println!("worst |p/Δσ − Terzaghi| = {:.3} (not asserted)", c.profile);
+    assert!(
+        c.profile < PROFILE_TOLERANCE,
+        "worst |p/Δσ − Terzaghi| = {}",
+        c.profile
+    );
+    // The pressure diffuses through the layer's bulk: at the middle's c_v within 25 %.
+    let bulk = c.fitted_cv / c.interior_over_m;
+    assert!(
+        (0.75..1.25).contains(&bulk),
+        "the profiles' c_v is {bulk} × k M_middle/η"
+    );
+}
+
+/// `saturate_from` takes only a dry packing of the same grains, contacts and cell: a scene
+/// that differs is refused with one line naming the table.
+#[test]
+fn saturating_refuses_another_packing() {
+    let mut dry = built(THIN, None);
+    let mut other = built(Layer { count: 301, ..THIN }, Some(ETA));
+    let e = other
+        .saturate_from(&dry)
+        .expect_err("another count")
+        .to_string();
+    assert!(e.contains("[particles]") && !e.contains('\n'), "{e}");
+    let mut early = built(THIN, Some(ETA));
+    let e = early
+        .saturate_from(&dry)
+        .expect_err("not stepped")
+        .to_string();
+    assert!(e.contains("no step yet"), "{e}");
+    let wet = prepared_with(THIN.count, Some(ETA));
+    let mut again = built(THIN, Some(ETA));
+    let e = again
+        .saturate_from(&wet)
+        .expect_err("already wet")
+        .to_string();
+    assert!(e.contains("already has a fluid"), "{e}");
+    dry.prepare().expect("prepare");
+    let mut ok = built(THIN, Some(ETA));
+    ok.saturate_from(&dry).expect("the same packing");
+    assert_eq!(ok.world().pos, dry.world().pos);
+    assert_eq!(ok.coupling_names(), ["pfv"]);
+    // The fluid's network is built at the first step.
+    ok.load_top_wall(P0, 1).expect("a step");
+    assert!(!pfv(&ok).pressures().is_empty());
 }

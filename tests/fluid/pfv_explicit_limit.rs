@@ -2,7 +2,7 @@
 //! the grains' velocities of the step, a damping F = −C v on all grains at once, stable for
 //! Δt ≤ 2/λ_max(M⁻¹C) alone. `PfvCoupling` finds λ_max by power iteration on each new mesh and
 //! refuses a Δt over `COUPLING_DT_SAFETY` × 2/λ with a one-line error; `probe_timestep` runs
-//! past it. On the consolidation packing of `pfv_consolidation` (300 grains, a step of 200 Pa
+//! past it. On the thin consolidation packing of `pfv_consolidation` (300 grains, a step of 200 Pa
 //! on 1 kPa) with η = `ETA`: 0.9 × the accepted limit consolidates as at the contact Δt, 1.1 ×
 //! is refused, and 2/λ itself (probed) does not consolidate.
 

@@ -188,6 +188,21 @@ impl SimState {
     pub fn world(&self) -> &World {
         &self.world
     }
+
+    /// This state with `names` for its couplings, each with no saved state (it starts fresh
+    /// at the next step: a PFV mesh is built then), and no coupling stress: a dry packing's
+    /// state handed to a scene that adds a fluid (`Simulation::saturate_from`).
+    pub(crate) fn with_fresh_couplings(mut self, names: &[&str]) -> SimState {
+        self.couplings = names
+            .iter()
+            .map(|n| SavedCoupling {
+                name: n.to_string(),
+                bytes: Vec::new(),
+            })
+            .collect();
+        self.coupling_stress = crate::sim::step::coupling::CouplingStress::default().into();
+        self
+    }
 }
 
 impl Simulation {

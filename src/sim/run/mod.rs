@@ -8,5 +8,6 @@ pub mod bed_loop;
 pub mod checkpoint;
 pub mod prepare;
 pub mod presets;
+pub mod saturate;
 pub mod shear_loop;
 pub mod wall_packing;
