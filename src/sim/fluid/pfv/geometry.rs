@@ -9,7 +9,7 @@
 use super::clip::{clip_polygon, polygon_area, Polyhedron};
 use crate::sim::base::vec3::{cross, dot, norm2, scale, sub, V3};
 /// Van Oosterom–Strackee solid angle (the mesh crate's).
-pub use rheocal_mesh::solid_angle;
+pub use rheocal_mesh::{solid_angle, tet_volume};
 
 /// Floor on the throat length L as a fraction of the throat's hydraulic diameter 2R_h: two
 /// pores of one cospherical group share a power centre (L = 0, K = ∞). The floor is Yade's
@@ -39,6 +39,34 @@ pub fn out_of_pore(normal: V3, away: V3) -> V3 {
         scale(normal, -1.0)
     } else {
         normal
+    }
+}
+
+/// Half the solid angle at `apex` of the triangle a, b, c as the point (x, y) of the plane
+/// whose polar angle it is, scaled to order one (Van Oosterom–Strackee: tan(Ω/2) =
+/// |r₁·(r₂×r₃)| / (l₁l₂l₃ + (r₁·r₂)l₃ + (r₁·r₃)l₂ + (r₂·r₃)l₁)); (1, 0) when a corner is on
+/// the apex.
+fn half_solid_angle(apex: V3, a: V3, b: V3, c: V3) -> (f64, f64) {
+    let (r1, r2, r3) = (sub(a, apex), sub(b, apex), sub(c, apex));
+    let (l1, l2, l3) = (norm2(r1).sqrt(), norm2(r2).sqrt(), norm2(r3).sqrt());
+    let lll = l1 * l2 * l3;
+    if lll == 0.0 {
+        return (1.0, 0.0);
+    }
+    let num = dot(r1, cross(r2, r3)).abs();
+    let den = lll + dot(r1, r2) * l3 + dot(r1, r3) * l2 + dot(r2, r3) * l1;
+    (den / lll, num / lll)
+}
+
+/// The sum of two solid angles given as `half_solid_angle` points, sr: twice the polar angle
+/// of their complex product, in [0, 4π) (each half angle is in [0, π]).
+fn solid_angle_sum(a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (re, im) = (a.0 * b.0 - a.1 * b.1, a.1 * b.0 + a.0 * b.1);
+    let t = im.atan2(re);
+    2.0 * if t < 0.0 {
+        t + 2.0 * std::f64::consts::PI
+    } else {
+        t
     }
 }
 
@@ -124,10 +152,10 @@ pub fn facet_geometry(
         ..FacetGeometry::default()
     };
     // The triangle inside the box; each wall takes the part it cuts away.
-    let mut tri = x.to_vec();
     let mut box_area = area;
     let all_in = x.iter().all(|p| inside_box(*p, planes));
     if !all_in {
+        let mut tri = x.to_vec();
         for (w, (nw, dw)) in planes.iter().enumerate() {
             if tri.iter().all(|q| dot(*nw, *q) < *dw) {
                 continue; // strictly inside this wall: no cut, no share
@@ -142,9 +170,20 @@ pub fn facet_geometry(
     // Grain cross-sections ½ r² θ, minus half of each pairwise lens (which lies on the
     // triangle's side of the edge and was counted by both sectors).
     let mut cross_sec = [0.0; 3];
+    let grains = v.map(|c| matches!(c, Corner::Grain { .. }));
+    let mut angles = [0.0; 3];
+    for k in 0..3 {
+        if grains[k] && !(k == 2 && grains[0] && grains[1]) {
+            angles[k] = angle_at(x[k], x[(k + 1) % 3], x[(k + 2) % 3]);
+        }
+    }
+    if grains == [true; 3] {
+        // The angles of a triangle add up to π: one arctangent fewer.
+        angles[2] = (std::f64::consts::PI - angles[0] - angles[1]).max(0.0);
+    }
     for k in 0..3 {
         if let Corner::Grain { r, .. } = v[k] {
-            cross_sec[k] = 0.5 * r * r * angle_at(x[k], x[(k + 1) % 3], x[(k + 2) % 3]);
+            cross_sec[k] = 0.5 * r * r * angles[k];
         }
     }
     for k in 0..3 {
@@ -173,20 +212,30 @@ pub fn facet_geometry(
     let mut wall_surf = [0.0; 6];
     let apexes = [Some(pi), pj];
     for p in apexes.iter().flatten() {
-        let mut poly = Polyhedron::tet(*p, x[0], x[1], x[2]);
-        if !(all_in && inside_box(*p, planes)) {
+        // A pyramid wholly inside the box is not clipped: its volume directly (this runs
+        // twice per facet, and building the polyhedron allocated five vectors).
+        if all_in && inside_box(*p, planes) {
+            volume += tet_volume(*p, x[0], x[1], x[2]).abs();
+        } else {
+            let mut poly = Polyhedron::tet(*p, x[0], x[1], x[2]);
             poly.clip_all(planes);
             for (w, s) in wall_surf.iter_mut().enumerate() {
                 *s += poly.wall_area(w);
             }
+            volume += poly.volume();
         }
-        volume += poly.volume();
-        for k in 0..3 {
-            if let Corner::Grain { r, .. } = v[k] {
-                let om = solid_angle(x[k], x[(k + 1) % 3], x[(k + 2) % 3], *p);
-                volume -= om * r * r * r / 3.0;
-                surf[k] += om * r * r;
-            }
+    }
+    // Each grain's solid angle in the region, the two pyramids' added in one arctangent.
+    for k in 0..3 {
+        if let Corner::Grain { r, .. } = v[k] {
+            let (a, b) = (x[(k + 1) % 3], x[(k + 2) % 3]);
+            let half = |p: V3| half_solid_angle(x[k], a, b, p);
+            let om = match pj {
+                Some(pj) => solid_angle_sum(half(pi), half(pj)),
+                None => solid_angle_sum(half(pi), (1.0, 0.0)),
+            };
+            volume -= om * r * r * r / 3.0;
+            surf[k] += om * r * r;
         }
     }
     let s_total = surf.iter().sum::<f64>() + wall_surf.iter().sum::<f64>();
@@ -307,6 +356,38 @@ mod tests {
         // Two unit discs at distance 1: 2π/3 − √3/2.
         let exact = 2.0 * PI / 3.0 - 3f64.sqrt() / 2.0;
         assert!((lens_area(1.0, 1.0, 1.0) - exact).abs() < 1e-14);
+    }
+
+    /// Two solid angles added through their half-angle points equal the sum of the
+    /// arctangent formula's, also past π and past 2π (apexes on both sides, a wide cone).
+    #[test]
+    fn solid_angles_add_through_their_half_angle_points() {
+        let mut rng = crate::sim::base::rng::Rng::new(5);
+        let mut u = || 2.0 * rng.uniform() - 1.0;
+        for _ in 0..2000 {
+            let apex = [u(), u(), u()];
+            let (a, b) = ([u(), u(), u()], [u(), u(), u()]);
+            let (p, q) = ([u(), u(), u()], [u(), u(), u()]);
+            let sum = solid_angle(apex, a, b, p) + solid_angle(apex, a, b, q);
+            let got = solid_angle_sum(
+                half_solid_angle(apex, a, b, p),
+                half_solid_angle(apex, a, b, q),
+            );
+            assert!(
+                (got - sum).abs() < 1e-12 * (1.0 + sum),
+                "{got} against {sum}"
+            );
+        }
+        // Two nearly flat cones (apex nearly on the triangles' planes): each near 2π.
+        let (a, b) = ([1.0, -1.0, 0.0], [-1.0, -1.0, 0.0]);
+        let (p, q) = ([0.0, 1.0, 1e-3], [0.0, 1.0, -2e-3]);
+        let sum = solid_angle([0.0; 3], a, b, p) + solid_angle([0.0; 3], a, b, q);
+        assert!(sum > 3.0 * PI);
+        let got = solid_angle_sum(
+            half_solid_angle([0.0; 3], a, b, p),
+            half_solid_angle([0.0; 3], a, b, q),
+        );
+        assert!((got - sum).abs() < 1e-12 * sum);
     }
 
     #[test]

@@ -8,7 +8,7 @@
 
 use super::clip::Polyhedron;
 use super::domain::{Axis, BoxDomain};
-use super::geometry::{facet_geometry, out_of_pore, solid_angle, Corner};
+use super::geometry::{facet_geometry, out_of_pore, solid_angle, tet_volume, Corner};
 use crate::sim::base::vec3::{scale, sub, V3};
 
 /// No pore / no neighbour.
@@ -236,11 +236,14 @@ fn add_to(a: &mut V3, b: V3) {
 /// Fluid volume of a tetrahedron: its part inside the box minus the grain sectors Ω_k r_k³/3.
 pub fn fluid_volume(c: [Corner; 4], planes: &[(V3, f64); 6]) -> f64 {
     let x = c.map(|c| c.x());
-    let mut poly = Polyhedron::tet(x[0], x[1], x[2], x[3]);
-    if c.iter().any(|c| matches!(c, Corner::Wall { .. })) {
+    // A tetrahedron of grains only is not clipped: its volume directly, no polyhedron built.
+    let mut v = if c.iter().any(|c| matches!(c, Corner::Wall { .. })) {
+        let mut poly = Polyhedron::tet(x[0], x[1], x[2], x[3]);
         poly.clip_all(planes);
-    }
-    let mut v = poly.volume();
+        poly.volume()
+    } else {
+        tet_volume(x[0], x[1], x[2], x[3]).abs()
+    };
     for k in 0..4 {
         if let Corner::Grain { r, .. } = c[k] {
             let om = solid_angle(x[k], x[(k + 1) % 4], x[(k + 2) % 4], x[(k + 3) % 4]);
