@@ -73,6 +73,7 @@ fn main() {
     // Each stage's best (minimum) over `rounds` whole runs: the machine is shared and noisy.
     let mut best = [f64::INFINITY; 6];
     let mut p = None;
+    let mut factor_len = 0;
     for _ in 0..rounds.max(1) {
         let q = permeability(&x, &r, &d, Axis::X, 1e-3, 1000.0).expect("solves");
         for (b, t) in best
@@ -85,6 +86,7 @@ fn main() {
         // refactorisation (new conductances on the same mesh).
         let m = mesh_network(&x, &r, &d, Axis::X, 1e-3).expect("meshes");
         let mut s = PressureSolver::new(&m.net).expect("factorises");
+        factor_len = s.factor_len();
         let mut pr = vec![0.0; m.net.pores()];
         for _ in 0..20 {
             let t = Instant::now();
@@ -100,7 +102,7 @@ fn main() {
     }
     let p = p.expect("one round");
     println!(
-        "N = {n}: {} pores, {} facets, {} throats; k = {:.6e} m², k/k_KC = {:.3}, in/out − 1 = {:.1e}",
+        "N = {n}: {} pores, {} facets, {} throats, {factor_len} factor values; k = {:.6e} m², k/k_KC = {:.3}, in/out − 1 = {:.1e}",
         p.pores,
         p.facets,
         p.throats,

@@ -3,9 +3,9 @@
 //! SPD graph Laplacian, factorised with faer's sparse Cholesky (nested-dissection ordering of the pore centres,
 //! AMD without them). The symbolic
 //! factorisation is kept for the mesh's life; `refactor` redoes only the numeric one, on the
-//! stored factor, when the conductances change; `solve` is two triangular solves in place
-//! and one residual sweep over the throats, refining only when the backward error is above
-//! round-off.
+//! stored factor, when the conductances change; `solve` is two triangular solves in place,
+//! plus, on the first solve of each factor and every `RECHECK_SOLVES`-th after it, one
+//! residual sweep over the throats, refining only when the backward error is above round-off.
 //!
 //! Free pores in a cluster joined to no imposed-pressure pore (cut off by closed throats) have
 //! no defined pressure in an incompressible fluid; they are left out of the system and given
@@ -41,6 +41,15 @@ pub const MAX_REFINEMENT_STEPS: usize = 2;
 /// sweep over the throats, not a second pair of triangular solves.
 pub const BACKWARD_ERROR_TOLERANCE: f64 = 1.0e-13;
 
+/// A factor whose first solve meets `BACKWARD_ERROR_TOLERANCE` straight from the factor is
+/// trusted for the next `RECHECK_SOLVES` − 1 solves, and every `RECHECK_SOLVES`-th is checked
+/// again. The computed Cholesky factor solves (A + ΔA) x = b with |ΔA| ≤ γ_n |L||Lᵀ| for every
+/// b, so its backward error is the factor's property, not the right-hand side's; the check
+/// (one residual sweep over the throats) cost about an eighth of a later solve (0.82 → 0.71 ms
+/// at N = 1900). A factor whose check needs refinement is checked, and refined, at every
+/// solve.
+pub const RECHECK_SOLVES: u32 = 64;
+
 /// No matrix slot (a throat end at an imposed or isolated pore).
 const NO_SLOT: u32 = u32::MAX;
 
@@ -69,6 +78,13 @@ pub struct PressureSolver {
     storage: Vec<f64>,
     /// The previous pressures of the unknowns (compressible only), Pa.
     prev: Vec<f64>,
+    /// The throats from an unknown to an imposed pressure (their K moves to the right-hand
+    /// side).
+    boundary: Vec<u32>,
+    /// The current factor's first solve met the tolerance unrefined; solves since the last
+    /// check (see `RECHECK_SOLVES`).
+    verified: bool,
+    since_check: u32,
 }
 
 fn find(parent: &mut [u32], mut i: u32) -> u32 {
@@ -256,7 +272,19 @@ impl PressureSolver {
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
         ]);
         let factor = vec![0.0; symbolic.len_val()];
+        let boundary = net
+            .throats
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| {
+                (unknown[t.a as usize] == NO_PORE) != (unknown[t.b as usize] == NO_PORE)
+            })
+            .map(|(i, _)| i as u32)
+            .collect();
         let mut s = PressureSolver {
+            boundary,
+            verified: false,
+            since_check: 0,
             values: vec![0.0; row_idx.len()],
             unknown,
             n,
@@ -288,6 +316,11 @@ impl PressureSolver {
     /// Unknowns in the system.
     pub fn unknowns(&self) -> usize {
         self.n
+    }
+
+    /// Values stored in the Cholesky factor (its fill: what a solve reads twice).
+    pub fn factor_len(&self) -> usize {
+        self.factor.len()
     }
 
     /// New conductances on the same mesh (same throats, same pattern): the values refilled
@@ -329,6 +362,7 @@ impl PressureSolver {
                 Default::default(),
             )
             .map_err(|e| format!("Cholesky failed (matrix not positive definite): {e:?}"))?;
+        self.verified = false;
         Ok(())
     }
 
@@ -382,11 +416,12 @@ impl PressureSolver {
             }
         }
         self.start_rhs(dvdt);
-        for t in &net.throats {
+        for &b in &self.boundary {
+            let t = &net.throats[b as usize];
             let (ua, ub) = (self.unknown[t.a as usize], self.unknown[t.b as usize]);
-            if ua != NO_PORE && ub == NO_PORE {
+            if ua != NO_PORE {
                 self.rhs[ua as usize] += t.k * imposed(t.b as usize);
-            } else if ub != NO_PORE && ua == NO_PORE {
+            } else {
                 self.rhs[ub as usize] += t.k * imposed(t.a as usize);
             }
         }
@@ -398,11 +433,18 @@ impl PressureSolver {
                 imposed(i)
             };
         }
+        self.since_check += 1;
+        if self.verified && self.since_check < RECHECK_SOLVES {
+            return;
+        }
+        self.since_check = 0;
         // Refine until the backward error is at round-off (usually no step is needed).
         for step in 0..=MAX_REFINEMENT_STEPS {
-            if self.residual(net, dvdt, p) <= BACKWARD_ERROR_TOLERANCE
-                || step == MAX_REFINEMENT_STEPS
-            {
+            let omega = self.residual(net, dvdt, p);
+            if step == 0 {
+                self.verified = omega <= BACKWARD_ERROR_TOLERANCE;
+            }
+            if omega <= BACKWARD_ERROR_TOLERANCE || step == MAX_REFINEMENT_STEPS {
                 break;
             }
             self.back_substitute();
@@ -584,6 +626,26 @@ mod tests {
             ((qi + sources) - qo).abs() < 1e-9 * scale,
             "in {qi:e} + sources {sources:e} vs out {qo:e}"
         );
+        // The factor met the tolerance unrefined, so the next solves skip the check: each of
+        // them, with new sources and pressures spanning six decades, still meets it.
+        assert!(s.verified);
+        for k in 0..2 * RECHECK_SOLVES {
+            let amplitude = 10f64.powi(k as i32 % 7 - 15);
+            for (d, kind) in dv.iter_mut().zip(&net.kind) {
+                *d = if *kind == PoreKind::Free {
+                    amplitude * (uniform() - 0.5)
+                } else {
+                    0.0
+                };
+            }
+            let p_in = 1000.0 * uniform();
+            s.solve(&net, p_in, 0.0, Some(&dv), &mut p);
+            let omega = backward_error(&net, &dv, &p);
+            assert!(
+                omega <= BACKWARD_ERROR_TOLERANCE,
+                "solve {k}: backward error {omega:e}"
+            );
+        }
     }
 
     /// A chain inlet – 3 free pores – outlet with conductances 1, 2, 4, 8: series resistances,
