@@ -7,6 +7,7 @@ mod common;
 mod bed_at_rest;
 mod bed_fluidization;
 mod column_fixed_bed;
+mod lubrication_film_list;
 mod lubrication_methods;
 mod lubrication_squeeze;
 mod pfv;
