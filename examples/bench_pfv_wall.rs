@@ -1,5 +1,6 @@
-//! The cost of a PFV-coupled step (issue 19) relative to a dry step: the wall cell of the
-//! consolidation test (`tests/fluid/pfv_consolidation.rs`; d = 1 mm, kn/(P d) = 1e4, 6 d × 6 d
+//! The cost of a PFV-coupled step (issue 19) relative to a dry step: the thin wall-cell layer
+//! of `tests/fluid/pfv_consolidation.rs` (`THIN`, which the explicit-limit test runs on; the
+//! consolidation test itself now uses a thicker, softer one; d = 1 mm, kn/(P d) = 1e4, 6 d × 6 d
 //! walls, η = 0.1 Pa·s, Δσ = 200 Pa on P0 = 1 kPa, Δt half the contact one) prepared dry once per simulation (the same deterministic packing), then both held
 //! under the load step P0 + Δσ at the same Δt — the saturated one consolidating through its
 //! pore network — and timed in adjacent pairs (dry then wet, wet then dry, …) so that a shared
