@@ -627,7 +627,7 @@ mod tests {
             "in {qi:e} + sources {sources:e} vs out {qo:e}"
         );
         // The factor met the tolerance unrefined, so the next solves skip the check: each of
-        // them, with new sources and pressures spanning six decades, still meets it.
+        // them, with new sources spanning six decades and new inlet pressures, still meets it.
         assert!(s.verified);
         for k in 0..2 * RECHECK_SOLVES {
             let amplitude = 10f64.powi(k as i32 % 7 - 15);
