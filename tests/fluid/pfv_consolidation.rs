@@ -458,25 +458,21 @@ fn a_loaded_saturated_packing_drains_on_terzaghis_time_scale() {
 /// that differs is refused with one line naming the table.
 #[test]
 fn saturating_refuses_another_packing() {
+    // The one-line refusal of saturating `dry` into a fresh wet scene of `layer`.
+    let refusal = |layer: Layer, dry: &Simulation| -> String {
+        let e = built(layer, Some(ETA))
+            .saturate_from(dry)
+            .expect_err("refused")
+            .to_string();
+        assert!(!e.contains('\n'), "{e}");
+        e
+    };
     let mut dry = built(THIN, None);
-    let mut other = built(Layer { count: 301, ..THIN }, Some(ETA));
-    let e = other
-        .saturate_from(&dry)
-        .expect_err("another count")
-        .to_string();
-    assert!(e.contains("[particles]") && !e.contains('\n'), "{e}");
-    let mut early = built(THIN, Some(ETA));
-    let e = early
-        .saturate_from(&dry)
-        .expect_err("not stepped")
-        .to_string();
+    let e = refusal(Layer { count: 301, ..THIN }, &dry);
+    assert!(e.contains("[particles]"), "{e}");
+    let e = refusal(THIN, &dry);
     assert!(e.contains("no step yet"), "{e}");
-    let wet = prepared_with(THIN.count, Some(ETA));
-    let mut again = built(THIN, Some(ETA));
-    let e = again
-        .saturate_from(&wet)
-        .expect_err("already wet")
-        .to_string();
+    let e = refusal(THIN, &prepared_with(THIN.count, Some(ETA)));
     assert!(e.contains("already has a fluid"), "{e}");
     dry.prepare().expect("prepare");
     let mut ok = built(THIN, Some(ETA));

@@ -171,13 +171,14 @@ pub fn facet_geometry(
     // triangle's side of the edge and was counted by both sectors).
     let mut cross_sec = [0.0; 3];
     let grains = v.map(|c| matches!(c, Corner::Grain { .. }));
+    let all_grains = grains == [true; 3];
     let mut angles = [0.0; 3];
     for k in 0..3 {
-        if grains[k] && !(k == 2 && grains[0] && grains[1]) {
+        if grains[k] && !(all_grains && k == 2) {
             angles[k] = angle_at(x[k], x[(k + 1) % 3], x[(k + 2) % 3]);
         }
     }
-    if grains == [true; 3] {
+    if all_grains {
         // The angles of a triangle add up to π: one arctangent fewer.
         angles[2] = (std::f64::consts::PI - angles[0] - angles[1]).max(0.0);
     }
