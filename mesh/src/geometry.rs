@@ -62,7 +62,7 @@ pub fn solid_angle(apex: P, a: P, b: P, c: P) -> f64 {
     let (l1, l2, l3) = (norm(r1), norm(r2), norm(r3));
     let num = dot(r1, cross(r2, r3)).abs();
     let den = l1 * l2 * l3 + dot(r1, r2) * l3 + dot(r1, r3) * l2 + dot(r2, r3) * l1;
-    2.0 * num.atan2(den)
+    2.0 * crate::atan::atan2(num, den)
 }
 
 /// The signed volume of the tetrahedron abcd: (b − a)·((c − a)×(d − a))/6, positive for the
@@ -89,7 +89,7 @@ pub fn triangle_area(a: P, b: P, c: P) -> f64 {
 #[inline]
 pub fn triangle_angle(at: P, b: P, c: P) -> f64 {
     let (u, v) = (sub(b, at), sub(c, at));
-    norm(cross(u, v)).atan2(dot(u, v))
+    crate::atan::atan2(norm(cross(u, v)), dot(u, v))
 }
 
 /// Yade's virtual boundary spheres for the box [lo, hi] (Chareyre et al. 2012): one sphere of

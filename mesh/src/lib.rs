@@ -20,6 +20,7 @@
 //! assert!((pore[0][0] - 0.5).abs() < 1e-12 || (pore[1][0] - 0.5).abs() < 1e-12);
 //! ```
 
+pub mod atan;
 pub mod expansion;
 pub mod geometry;
 mod output;

@@ -5,6 +5,7 @@
 //! Runs at meshing time only (it allocates).
 
 use crate::sim::base::vec3::{add, cross, dot, norm2, scale, sub, V3};
+use rheocal_mesh::atan::atan2;
 
 /// A convex polygon's area (fan from its vertex mean; exact for convex planar polygons).
 pub fn polygon_area(p: &[V3]) -> f64 {
@@ -75,12 +76,17 @@ fn order_on_plane(mut pts: Vec<V3>, n: V3) -> Vec<V3> {
     e[k] = 1.0;
     let u = cross(n, e);
     let v = cross(n, u);
-    pts.sort_by(|a, b| {
-        let (da, db) = (sub(*a, c), sub(*b, c));
-        dot(da, v)
-            .atan2(dot(da, u))
-            .total_cmp(&dot(db, v).atan2(dot(db, u)))
-    });
+    // Each point's angle once, not twice per comparison.
+    let mut keyed: Vec<(f64, V3)> = pts
+        .iter()
+        .map(|q| {
+            let d = sub(*q, c);
+            (atan2(dot(d, v), dot(d, u)), *q)
+        })
+        .collect();
+    keyed.sort_by(|a, b| a.0.total_cmp(&b.0));
+    pts.clear();
+    pts.extend(keyed.iter().map(|k| k.1));
     pts
 }
 

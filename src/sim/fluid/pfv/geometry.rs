@@ -8,6 +8,7 @@
 
 use super::clip::{clip_polygon, polygon_area, Polyhedron};
 use crate::sim::base::vec3::{cross, dot, norm2, scale, sub, V3};
+use rheocal_mesh::atan::atan2;
 /// Van Oosterom–Strackee solid angle (the mesh crate's).
 pub use rheocal_mesh::{solid_angle, tet_volume};
 
@@ -62,7 +63,7 @@ fn half_solid_angle(apex: V3, a: V3, b: V3, c: V3) -> (f64, f64) {
 /// of their complex product, in [0, 4π) (each half angle is in [0, π]).
 fn solid_angle_sum(a: (f64, f64), b: (f64, f64)) -> f64 {
     let (re, im) = (a.0 * b.0 - a.1 * b.1, a.1 * b.0 + a.0 * b.1);
-    let t = im.atan2(re);
+    let t = atan2(im, re);
     2.0 * if t < 0.0 {
         t + 2.0 * std::f64::consts::PI
     } else {
@@ -73,7 +74,7 @@ fn solid_angle_sum(a: (f64, f64), b: (f64, f64)) -> f64 {
 /// The angle at `a` of triangle a, b, c.
 pub fn angle_at(a: V3, b: V3, c: V3) -> f64 {
     let (u, v) = (sub(b, a), sub(c, a));
-    norm2(cross(u, v)).sqrt().atan2(dot(u, v))
+    atan2(norm2(cross(u, v)).sqrt(), dot(u, v))
 }
 
 /// Area of the lens where two discs of radii r1, r2 at centre distance d overlap (0 when apart,

@@ -695,6 +695,43 @@ mod tests {
     }
 
     #[test]
+    fn the_fluid_forces_dissipate_what_the_pore_network_dissipates() {
+        // Power balance: the work rate of the fluid forces on the grains, Σ_k F_k·v_k, is the
+        // network's dissipation −Σ_throats K (Δp)² = Σ_i p_i dV_i/dt (A p = −dV/dt). The two
+        // would be equal if each facet's force went to its three vertices in equal thirds
+        // (∂V_tet/∂x_k); Chareyre's split by solid surface and cross-section moves a few per
+        // cent of it between them (measured 0.945–0.978 at φ = 0.45–0.58), and the forces
+        // never feed the grains energy.
+        for (phi, seed) in [(0.45, 9u64), (0.5, 5), (0.58, 7)] {
+            let (x, r) = periodic_packing(200, phi, 0.2, [L; 3], seed);
+            let mut w = World::new(
+                LeesEdwardsCell {
+                    l: [L; 3],
+                    offset: 0.23 * L,
+                },
+                x,
+                r,
+                2500.0,
+            );
+            for (i, v) in w.vel.iter_mut().enumerate() {
+                *v = std::array::from_fn(|a| 1e-3 * (((3 * i + a) as f64) * 1.618).sin());
+            }
+            let mut c = PeriodicPfvCoupling::new(params(None), 2500.0);
+            let f = loads(&mut c, &w);
+            let power: f64 = f.iter().zip(&w.vel).map(|(f, v)| dot(*f, *v)).sum();
+            let network: f64 = c
+                .pressures()
+                .iter()
+                .zip(c.volume_rates())
+                .map(|(p, q)| p * q)
+                .sum();
+            assert!(network < 0.0 && power < 0.0, "{power:e}, {network:e}");
+            let ratio = power / network;
+            assert!((0.9..1.05).contains(&ratio), "φ = {phi}: {ratio}");
+        }
+    }
+
+    #[test]
     fn a_uniform_pressure_stresses_the_mixture_isotropically_by_p_v() {
         // Σ_j S_j = V δ: the fluid's volume plus every grain's closed surface
         // (Σ over its caps of R³ ∫ n⊗n dΩ = (4π/3) R³ δ) — the pores tile the cell.

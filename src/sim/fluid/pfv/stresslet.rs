@@ -36,7 +36,7 @@ pub fn second_moment(e: [V3; 3]) -> Sym {
         }
         // Out of Δ: away from the third corner.
         let u = scale(w, if dot(w, c) > 0.0 { -1.0 / s } else { 1.0 / s });
-        let theta = s.atan2(dot(a, b));
+        let theta = rheocal_mesh::atan::atan2(s, dot(a, b));
         let m = scale(add(a, b), (0.5 * theta).tan());
         let pairs = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
         for (q, (i, j)) in pairs.iter().enumerate() {
