@@ -12,8 +12,9 @@
 //! bounds; its state goes into checkpoints through `save`/`restore`.
 //!
 //! The kernel sums the per-particle loads as the dry contact pass does (row totals on i,
-//! deferred reactions on j, `step::loads`), straight onto the step's coupling loads (no
-//! store of its own to clear and add). Pairs of
+//! deferred reactions on j, `step::loads`), except that a j among the chunk's own rows takes
+//! its reaction at once, straight onto the step's coupling loads (no store of its own to
+//! clear and add). Pairs of
 //! this list reuse the contact list's arrays (what re-sorts and checkpoints carry), of which
 //! only `xi` and `touching` are used: the Maxwell normal force as a vector f·n on i (its sign
 //! flips with the pair's orientation), and whether the pair was inside the cut-off at the
@@ -199,8 +200,8 @@ impl LubricationStage {
     }
 
     /// Evaluate every listed pair: the Maxwell forces into `xi`, each particle's lubrication
-    /// force and torque added to `loads` (in a fixed order: its row's pairs, then the
-    /// reactions in chunk order), the sums into `totals` — all of Σ f ⊗ l only if `full` (a
+    /// force and torque added to `loads` (in a fixed order: its chunk's pairs in pair order,
+    /// then the other chunks' reactions in chunk order), the sums into `totals` — all of Σ f ⊗ l only if `full` (a
     /// measured step), else only its diagonal (what the stress controllers read) and the
     /// stiffnesses, as the contact pass.
     pub fn add_forces(&mut self, w: &World, dt: f64, full: bool, loads: LoadsMut<'_>) {

@@ -8,9 +8,13 @@
 //! checkpoints and re-sorts carry it; a pair's `touching` flag says it was inside the cut-off
 //! at the last evaluation, so that the walk reads and writes one byte per listed pair and
 //! clears the 24-byte force only of a pair that has just left) and its loads added in pair
-//! order to the chunk's row totals (the force and torque on i) and its deferred reactions (on
-//! j, scattered by `loads::ParticleLoads::scatter`). The lanes' sums are added in lane order
-//! at the chunk's end and the chunks' in chunk order: the same bits on any number of threads.
+//! order to the chunk's row totals: the force and torque on i, and those on j too when j is
+//! one of the chunk's own rows (about half the films after the spatial sort: 60 % at N = 2000,
+//! 53 % at 16000), else a deferred reaction (scattered by `loads::ParticleLoads::scatter`
+//! after every chunk). The chunks are fixed rows, not the threads' shares, so each row's
+//! sum runs in the same order on any number of threads; the lanes' sums are added in lane
+//! order at the chunk's end and the chunks' in chunk order: the same bits on any number of
+//! threads.
 
 use crate::sim::base::lanes::get3;
 use crate::sim::base::vec3::*;
@@ -79,6 +83,7 @@ impl FilmOut<'_> {
         motion: &Motion<'_>,
         shear_rate: f64,
     ) {
+        let n_rows = self.row_force.len();
         let Batch { lanes, resp, meta } = batch;
         let Motion {
             js,
@@ -118,13 +123,22 @@ impl FilmOut<'_> {
             self.row_force[row] = add(self.row_force[row], f);
             self.row_torque[row] = add(self.row_torque[row], axpy(roll, ri, lever));
             let j = targets[k];
-            self.spare[self.n_reactions].write(Reaction {
-                j,
-                force: scale(f, -1.0),
-                torque: sub(scale(lever, rj), roll),
-            });
-            self.n_reactions += 1;
-            self.groups |= 1 << (j >> self.group_shift);
+            let (force_j, torque_j) = (scale(f, -1.0), sub(scale(lever, rj), roll));
+            // j among the chunk's rows: its total takes the reaction now (a branch taken about
+            // half the time: cheaper than the reaction's 56-byte store and its scatter).
+            let local = (j as usize).wrapping_sub(first);
+            if local < n_rows {
+                self.row_force[local] = add(self.row_force[local], force_j);
+                self.row_torque[local] = add(self.row_torque[local], torque_j);
+            } else {
+                self.spare[self.n_reactions].write(Reaction {
+                    j,
+                    force: force_j,
+                    torque: torque_j,
+                });
+                self.n_reactions += 1;
+                self.groups |= 1 << (j >> self.group_shift);
+            }
         }
     }
 }
@@ -143,7 +157,8 @@ fn forget(xi: &mut [V3], gone: &[u32]) {
 /// One row chunk of the film list (`MAXWELL`: the visco-elastic normal element, else the
 /// explicit dashpot; `FULL`: all of Σ f ⊗ l, else its diagonal): forces into the pair slots,
 /// loads added to the row totals of `out` (which hold the particles' other loads, or zero)
-/// and the reactions into its list, the chunk's sums returned.
+/// — both members' when both are its rows — and the other reactions into its list, the
+/// chunk's sums returned.
 ///
 /// The walk does not branch on the cut-off: whether a pair is inside it is as good as random
 /// to the branch predictor (about half the listed pairs are), and the mispredictions cost more
