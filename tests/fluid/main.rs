@@ -8,6 +8,7 @@ mod bed_at_rest;
 mod bed_fluidization;
 mod column_fixed_bed;
 mod lubrication_film_list;
+mod lubrication_film_loads;
 mod lubrication_methods;
 mod lubrication_squeeze;
 mod pfv;
