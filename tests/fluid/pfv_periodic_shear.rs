@@ -7,17 +7,24 @@
 //! pressures of the non-affine volume changes act.
 
 use crate::common::{example_scene, num, run_text, summary, tmp};
+use rheocal::scene::parse;
+use rheocal::sim::engine::simulation::Simulation;
+use rheocal::sim::fluid::pfv::periodic_coupling::PeriodicPfvCoupling;
+use std::path::Path;
 
-/// The example scene with `count` grains over `strain`, steady from `steady`; `wet`: with
-/// its `[pfv]`.
-fn scene(count: usize, strain: f64, steady: f64, wet: bool) -> String {
+/// Seeds of the ensemble: each a different random packing sheared to its own steady state.
+const SEEDS: [u64; 6] = [1, 2, 3, 4, 5, 6];
+
+/// The example scene with 100 grains over strains 2–6, seed `seed`; `wet`: with its `[pfv]`.
+fn scene(seed: u64, wet: bool) -> String {
     let s = example_scene("shear_suspension_pfv.toml")
-        .replace("count = 300", &format!("count = {count}"))
+        .replace("count = 300", "count = 100")
         .replace(
             "strain = 1.0\nsteady_strain = 0.5",
-            &format!("strain = {strain}\nsteady_strain = {steady}"),
-        );
-    assert!(s.contains(&format!("count = {count}")) && s.contains("[pfv]"));
+            "strain = 6.0\nsteady_strain = 4.0",
+        )
+        .replace("seed = 1", &format!("seed = {seed}"));
+    assert!(s.contains("count = 100") && s.contains("strain = 6.0") && s.contains("[pfv]"));
     if wet {
         s
     } else {
@@ -25,58 +32,115 @@ fn scene(count: usize, strain: f64, steady: f64, wet: bool) -> String {
     }
 }
 
-/// μ, its error, φ, its error, P_fluid of a run of `text` in `dir`.
-fn steady(dir: &str, text: &str) -> [f64; 5] {
-    let out = run_text(&tmp(dir), text, &[]);
-    let s = summary(&out);
-    [
-        num(&s, "mu"),
-        num(&s, "mu_err"),
-        num(&s, "phi"),
-        num(&s, "phi_err"),
-        num(&s, "P_fluid"),
-    ]
+/// Mean and standard error over the seeds of μ, φ and (last) P_fluid.
+fn ensemble(name: &str, wet: bool) -> [(f64, f64); 3] {
+    let runs: Vec<[f64; 3]> = SEEDS
+        .iter()
+        .map(|&seed| {
+            let text = scene(seed, wet);
+            let s = summary(&run_text(&tmp(&format!("{name}_{seed}")), &text, &[]));
+            [num(&s, "mu"), num(&s, "phi"), num(&s, "P_fluid")]
+        })
+        .collect();
+    let n = runs.len() as f64;
+    std::array::from_fn(|k| {
+        let mean = runs.iter().map(|r| r[k]).sum::<f64>() / n;
+        let var = runs.iter().map(|r| (r[k] - mean).powi(2)).sum::<f64>() / (n - 1.0);
+        (mean, (var / n).sqrt())
+    })
 }
 
-/// Whether `a` and `b` (value, standard error) agree within two combined standard errors.
+/// Whether `a` and `b` (mean, standard error) agree within two combined standard errors.
 fn agree(a: (f64, f64), b: (f64, f64)) -> bool {
     (a.0 - b.0).abs() <= 2.0 * (a.1 * a.1 + b.1 * b.1).sqrt()
 }
 
-/// Steady μ and φ of 100 grains over strains 1.5–3 with and without PFV (about 4 min: the
-/// PFV run costs ~19× the lubricated step at a third of its Δt, `bench_pfv_periodic`).
-/// Measured 2026-12-25 (exchange weighted by tetrahedron volume, the pressures' stresslet in
-/// the barostat's stress): lubrication only μ = 1.154 ± 0.038, φ = 0.4457 ± 0.0020; with
-/// PFV μ = 1.058 ± 0.043, φ = 0.4328 ± 0.0009, P_fluid = −0.78 Pa (the same with
-/// `remesh_displacement` 0.02: μ = 1.056, φ = 0.4329). 300 grains over strains 2–8
-/// (`count = 300`, `strain = 8.0`, `steady_strain = 2.0`; 12 s and 21 min): lubrication only
-/// μ = 1.183 ± 0.037, φ = 0.4510 ± 0.0027; with PFV μ = 1.150 ± 0.025, φ = 0.4377 ± 0.0022.
-/// μ agrees; φ is 0.013 (3 %) lower with PFV at both sizes (3.8σ at 300 grains), as if the
-/// pore pressures added about a quarter to the viscous resistance (Boyer's φ(Iv) at
-/// Iv ≈ 0.125 instead of 0.1). The granular temperature is lower with PFV (1.45e-5 against
-/// 1.65e-5 m²/s² at 300 grains) and the fastest fluid mode has λΔt ≈ 0.4, so the explicit
-/// coupling does not agitate the packing. Seed 000's "marginal" is not reproduced to these
-/// error bars; ignored until it is understood.
+/// Seed 000's steady check as an ensemble: six packings of 100 grains sheared over strains
+/// 2–6 at Iv = 0.1 with and without PFV, compared by the means over the seeds and their
+/// standard errors from the seeds' scatter. One run's own error bars do not measure this: at
+/// 100 grains the seeds' steady φ scatter by 0.008–0.011 (standard deviation), five to ten
+/// times the block-average error each run reports (its `window_short` flag says those bars
+/// are lower bounds), so the earlier single-run comparisons (φ 0.433 ± 0.001 with PFV against
+/// 0.446 ± 0.002; "3.8σ" at 300 grains) read one packing's fluctuation as an effect.
+/// Measured 2026-12-25 (the same scenes through `rheocal run`): lubrication only
+/// μ = 1.101 ± 0.034, φ = 0.4475 ± 0.0045; with PFV μ = 1.155 ± 0.041,
+/// φ = 0.4389 ± 0.0032 — φ 0.009 lower (1.6 standard errors), μ 0.05 higher (1.0), in the
+/// direction of the pore network's 8 % share of the dissipation
+/// (`the_pore_network_dissipates_a_small_share_of_the_shear_power`). Δt is converged: at
+/// Δt/t_c = 0.0029 (5.4e-7 s, half the PFV bound; lubrication only at the same Δt)
+/// φ = 0.4412 ± 0.0025 with PFV and 0.4437 ± 0.0041 without. About 12 min (the six PFV runs).
 #[test]
-#[ignore = "long (~4 min); fails on φ (0.433 ± 0.001 with PFV vs 0.446 ± 0.002), see the doc"]
+#[ignore = "long (~12 min): the seed ensemble of seed 000's steady check"]
 fn suspension_shear_with_pfv_reaches_the_lubrication_only_mu_and_phi() {
-    let dry = steady("pfv_periodic_dry", &scene(100, 3.0, 1.5, false));
-    let wet = steady("pfv_periodic_wet", &scene(100, 3.0, 1.5, true));
+    let dry = ensemble("pfv_periodic_dry", false);
+    let wet = ensemble("pfv_periodic_wet", true);
     eprintln!(
         "lubrication only: μ = {:.4} ± {:.4}, φ = {:.4} ± {:.4}; with PFV: μ = {:.4} ± {:.4}, \
-         φ = {:.4} ± {:.4}, P_fluid = {:e} Pa",
-        dry[0], dry[1], dry[2], dry[3], wet[0], wet[1], wet[2], wet[3], wet[4]
+         φ = {:.4} ± {:.4}, P_fluid = {:.3} ± {:.3} Pa (means over {} seeds, standard errors)",
+        dry[0].0,
+        dry[0].1,
+        dry[1].0,
+        dry[1].1,
+        wet[0].0,
+        wet[0].1,
+        wet[1].0,
+        wet[1].1,
+        wet[2].0,
+        wet[2].1,
+        SEEDS.len()
     );
-    assert!(
-        agree((wet[0], wet[1]), (dry[0], dry[1])),
-        "μ: {wet:?} vs {dry:?}"
-    );
-    assert!(
-        agree((wet[2], wet[3]), (dry[2], dry[3])),
-        "φ: {wet:?} vs {dry:?}"
-    );
+    assert!(agree(wet[0], dry[0]), "μ: {wet:?} vs {dry:?}");
+    assert!(agree(wet[1], dry[1]), "φ: {wet:?} vs {dry:?}");
     // Drained at the mean: the pore pressures' part is their stresslet on the grains, a
     // small part of P (measured −0.78 Pa at P = 100 Pa); none without PFV.
-    assert!(wet[4].abs() < 0.05 * 100.0, "P_fluid = {}", wet[4]);
-    assert_eq!(dry[4], 0.0);
+    assert!(wet[2].0.abs() < 0.05 * 100.0, "P_fluid = {:?}", wet[2]);
+    assert_eq!(dry[2], (0.0, 0.0));
+}
+
+/// How much of the shear power the pore network dissipates: in steady shear the input
+/// τ γ̇ V is dissipated by the contacts, the films and the pore network, whose share is
+/// −Σ_i p_i dV_i/dt = Σ_throats K (Δp)² (the fluid forces' power to within a few per cent,
+/// `the_fluid_forces_dissipate_what_the_pore_network_dissipates`). 100 grains, strains
+/// 1.5–3, 75 instants. Measured 2026-12-25: 8.5 % at Iv = 0.01 (η = 0.1 Pa·s), 8.1 % at
+/// Iv = 0.1, 7.0 % at Iv = 0.3 — a small share, beside the lubrication's (about 30 % of
+/// the stress at Iv = 0.1) and the contacts'. About 1 min per viscous number.
+#[test]
+#[ignore = "long (~1 min per viscous number): the pore network's share of the dissipation"]
+fn the_pore_network_dissipates_a_small_share_of_the_shear_power() {
+    for (iv, eta) in [(0.01, 0.1), (0.1, 1.0), (0.3, 1.0)] {
+        let text = example_scene("shear_suspension_pfv.toml")
+            .replace("count = 300", "count = 100")
+            .replace("viscous_number = 0.1 ", &format!("viscous_number = {iv} "))
+            .replace("viscosity = 1.0 ", &format!("viscosity = {eta} "));
+        assert!(text.contains(&format!("viscous_number = {iv} ")));
+        let scene = parse(&text, "pfv.toml", Path::new(".")).expect("the example parses");
+        let mut sim = Simulation::new(scene.params()).expect("a simulation");
+        sim.prepare().expect("prepared");
+        sim.run_shear(1.5, 0.5, &mut |_| {}).expect("sheared");
+        let (mut dissipated, mut input) = (0.0, 0.0);
+        for _ in 0..75 {
+            let mut tau = 0.0;
+            sim.run_shear(0.02, 0.02, &mut |s| {
+                let t = s.stress();
+                tau = -0.5 * (t[0][1] + t[1][0]);
+            })
+            .expect("sheared");
+            let pfv = sim
+                .coupling("pfv")
+                .and_then(|c| c.as_any())
+                .and_then(|a| a.downcast_ref::<PeriodicPfvCoupling>())
+                .expect("the PFV coupling");
+            dissipated -= pfv
+                .pressures()
+                .iter()
+                .zip(pfv.volume_rates())
+                .map(|(p, q)| p * q)
+                .sum::<f64>();
+            let w = sim.world();
+            input += tau * w.shear_rate * w.cell.volume();
+        }
+        let share = dissipated / input;
+        eprintln!("Iv = {iv}: the pore network dissipates {share:.3} of the shear power");
+        assert!(share > 0.0 && share < 0.2, "Iv = {iv}: {share}");
+    }
 }
