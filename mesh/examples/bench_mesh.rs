@@ -3,8 +3,12 @@
 //! time and as this thread's CPU time (Linux `/proc/thread-self/schedstat`; the machine may be
 //! shared, and the CPU time is what a free core would take).
 //!
+//! Then the crate's `atan2` against the library's on the same 10⁶ random points, alternated
+//! (`BENCH_CASE=atan2` runs only that).
+//!
 //! `cargo run --release -p rheocal-mesh --example bench_mesh`
 
+use rheocal_mesh::atan::atan2;
 use rheocal_mesh::geometry::boundary_spheres;
 use rheocal_mesh::regular_triangulation;
 use std::time::Instant;
@@ -100,4 +104,33 @@ fn main() {
             1e6 * cpu[cpu.len() / 2] / n as f64
         );
     }
+    if only.as_deref().is_none_or(|o| o == "atan2") {
+        atan2_timing();
+    }
+}
+
+/// CPU nanoseconds per call of the crate's `atan2` and of `f64::atan2` on the same points
+/// (median of 9 alternated rounds each).
+fn atan2_timing() {
+    let (p, _) = spheres(1_000_000, 7);
+    let pts: Vec<(f64, f64)> = p.iter().map(|q| (q[0], 2.0 * q[1] - 1.0)).collect();
+    let (mut ours, mut lib) = (Vec::new(), Vec::new());
+    let mut sink = 0.0;
+    for _ in 0..9 {
+        let c0 = cpu_seconds();
+        sink += pts.iter().map(|&(y, x)| atan2(y, x)).sum::<f64>();
+        let c1 = cpu_seconds();
+        sink -= pts.iter().map(|&(y, x)| y.atan2(x)).sum::<f64>();
+        let c2 = cpu_seconds();
+        ours.push(c1 - c0);
+        lib.push(c2 - c1);
+    }
+    ours.sort_by(f64::total_cmp);
+    lib.sort_by(f64::total_cmp);
+    let per = |v: &[f64]| 1e9 * v[v.len() / 2] / pts.len() as f64;
+    println!(
+        "atan2: crate {:.1} ns, library {:.1} ns per call (CPU, median of 9; sums differ by {sink:.1e})",
+        per(&ours),
+        per(&lib)
+    );
 }

@@ -700,7 +700,7 @@ mod tests {
         // network's dissipation −Σ_throats K (Δp)² = Σ_i p_i dV_i/dt (A p = −dV/dt). The two
         // would be equal if each facet's force went to its three vertices in equal thirds
         // (∂V_tet/∂x_k); Chareyre's split by solid surface and cross-section moves a few per
-        // cent of it between them (measured 0.945–0.978 at φ = 0.45–0.58), and the forces
+        // cent of it between them (measured 0.934–0.965 at φ = 0.45–0.58), and the forces
         // never feed the grains energy.
         for (phi, seed) in [(0.45, 9u64), (0.5, 5), (0.58, 7)] {
             let (x, r) = periodic_packing(200, phi, 0.2, [L; 3], seed);
@@ -727,6 +727,7 @@ mod tests {
                 .sum();
             assert!(network < 0.0 && power < 0.0, "{power:e}, {network:e}");
             let ratio = power / network;
+            eprintln!("φ = {phi}: Σ F·v / Σ p dV/dt = {ratio:.4}");
             assert!((0.9..1.05).contains(&ratio), "φ = {phi}: {ratio}");
         }
     }
