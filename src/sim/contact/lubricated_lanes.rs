@@ -227,6 +227,24 @@ pub fn respond_film_lanes<const MAXWELL: bool, const FULL: bool>(
     out: &mut FilmResponseLanes,
     sums: &mut FilmSumLanes,
 ) {
+    // A full batch sums every lane; only a chunk's last batch has padding to leave out.
+    if filled == FILM_LANES {
+        film_lanes::<MAXWELL, FULL, false>(c, inp, filled, shear_rate, out, sums);
+    } else {
+        film_lanes::<MAXWELL, FULL, true>(c, inp, filled, shear_rate, out, sums);
+    }
+}
+
+/// `respond_film_lanes` for a batch with (`PADDED`) or without padding lanes.
+#[inline(always)]
+fn film_lanes<const MAXWELL: bool, const FULL: bool, const PADDED: bool>(
+    c: &FilmConstants,
+    inp: &FilmLanes,
+    filled: usize,
+    shear_rate: f64,
+    out: &mut FilmResponseLanes,
+    sums: &mut FilmSumLanes,
+) {
     for k in 0..FILM_LANES {
         // Kinematics at the mid-gap point (sheet §1.6, `PairState::kinematics`).
         let l = get3(&inp.l, k);
@@ -238,10 +256,12 @@ pub fn respond_film_lanes<const MAXWELL: bool, const FULL: bool>(
         let inv_2a = 1.0 / (ri + rj);
         let a = 0.5 * (ri + rj);
         let inv_a = 2.0 * inv_2a;
+        let (a2, inv_a2) = (a * a, inv_a * inv_a);
         let mut v = get3(&inp.dv, k);
         v[0] += shear_rate * l[1];
         let (wi, wj) = (get3(&inp.wi, k), get3(&inp.wj, k));
-        let spin = axpy(scale(wi, ri + 0.5 * h), rj + 0.5 * h, wj);
+        let half = 0.5 * h;
+        let spin = axpy(scale(wi, ri + half), rj + half, wj);
         let v_rel = sub(v, cross(spin, n));
         let w_rel = sub(wi, wj);
         let vn = dot(v_rel, n);
@@ -251,15 +271,15 @@ pub fn respond_film_lanes<const MAXWELL: bool, const FULL: bool>(
             let f_prev = dot(get3(&inp.xi, k), n);
             let u = (h + f_prev * c.inv_k).max(floor);
             let inv_u = 1.0 / u;
-            let nu = c.c_n * a * a * inv_u;
+            let nu = c.c_n * a2 * inv_u;
             // 1 − e^{−k_n Δt/ν}, with k_n Δt/ν = (k_n Δt/c_n) u/a².
-            let relaxed = -exp_m1_nonpositive(-c.k_dt_per_c_n * u * inv_a * inv_a);
+            let relaxed = -exp_m1_nonpositive(-c.k_dt_per_c_n * u * inv_a2);
             let f = f_prev + (-nu * vn - f_prev) * relaxed;
             (u, inv_u, f, nu * relaxed * c.inv_dt)
         } else {
             let u = h.max(floor);
             let inv_u = 1.0 / u;
-            let nu = c.c_n * a * a * inv_u;
+            let nu = c.c_n * a2 * inv_u;
             (u, inv_u, -nu * vn, nu * c.inv_dt)
         };
         // Tangential force (seed 000 eq. 4) and the torques' resistances (eqs. 5–6), zero
@@ -268,34 +288,36 @@ pub fn respond_film_lanes<const MAXWELL: bool, const FULL: bool>(
         let wide = 2.0 * a + u;
         let nu_t = c.c_fa * (wide * ln(wide * inv_u) - 2.0 * a) + c.c_jo * a * ln_au;
         let thin = u < a;
+        let a2_ln = a2 * ln_au;
         let c_r = if thin {
-            c.c_roll * a * a * a * ln_au * (c.rolling_prefactor + ROLLING_LINEAR_COEF * u * inv_a)
+            c.c_roll * a * a2_ln * (c.rolling_prefactor + ROLLING_LINEAR_COEF * u * inv_a)
         } else {
             0.0
         };
-        let c_t = if thin {
-            c.c_twist * a * a * u * ln_au
-        } else {
-            0.0
-        };
+        let c_t = if thin { c.c_twist * u * a2_ln } else { 0.0 };
         let v_t = axpy(v_rel, -vn, n);
         let shear = scale(v_t, -nu_t);
         let n_x_f = cross(n, shear);
-        let half = 0.5 * h;
+        // c_r (w − w_n n) + c_t w_n n, the rolling and twisting resistances' torque on i.
         let w_n = dot(w_rel, n);
-        let w_roll = axpy(w_rel, -w_n, n);
-        let resist = axpy(scale(w_roll, c_r), c_t * w_n, n);
-        let torque_i = axpy(scale(n_x_f, -(ri + half)), -1.0, resist);
-        let torque_j = axpy(scale(n_x_f, -(rj + half)), 1.0, resist);
-        let lever = scale(add(torque_i, torque_j), inv_2a);
+        let resist = axpy(scale(w_rel, c_r), (c_t - c_r) * w_n, n);
+        // T_i = −(R_i + h/2) n × f − resist and T_j = −(R_j + h/2) n × f + resist, as the
+        // slot's lever = (T_i + T_j)/(R_i + R_j) = −(d/(R_i + R_j)) n × f and roll = T_i −
+        // R_i·lever = (h (R_i − R_j)/(2 (R_i + R_j))) n × f − resist.
+        let lever = scale(n_x_f, -d * inv_2a);
+        let roll = sub(scale(n_x_f, half * (ri - rj) * inv_2a), resist);
         let normal = scale(n, f);
         set3(&mut out.normal, k, normal);
         set3(&mut out.force, k, add(normal, shear));
         set3(&mut out.lever, k, lever);
-        set3(&mut out.roll, k, axpy(torque_i, -ri, lever));
+        set3(&mut out.roll, k, roll);
         // The sums of the filled lanes (a padded lane weighs zero).
-        let weight = if k < filled { 1.0 } else { 0.0 };
-        let (wn, ws) = (scale(normal, weight), scale(shear, weight));
+        let (wn, ws, wk) = if PADDED {
+            let weight = if k < filled { 1.0 } else { 0.0 };
+            (scale(normal, weight), scale(shear, weight), weight * k_step)
+        } else {
+            (normal, shear, k_step)
+        };
         for a in 0..3 {
             for b in 0..3 {
                 if FULL || a == b {
@@ -304,10 +326,9 @@ pub fn respond_film_lanes<const MAXWELL: bool, const FULL: bool>(
                 }
             }
         }
-        let wk = weight * k_step;
         sums.stiffness_yy[k] += wk * n[1] * n[1] * l[1] * l[1];
         sums.stiffness_iso[k] += wk * r2;
-        sums.pairs[k] += weight;
+        sums.pairs[k] += if PADDED && k >= filled { 0.0 } else { 1.0 };
     }
 }
 

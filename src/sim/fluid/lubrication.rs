@@ -12,9 +12,10 @@
 //! bounds; its state goes into checkpoints through `save`/`restore`.
 //!
 //! The kernel sums the per-particle loads as the dry contact pass does (row totals on i,
-//! deferred reactions on j, `step::loads`), except that a j among the chunk's own rows takes
-//! its reaction at once, straight onto the step's coupling loads (no store of its own to
-//! clear and add). Pairs of
+//! deferred reactions on j, `step::loads`), except that its chunks run in two phases
+//! (`step::paired_chunks`, rows per chunk from the list's index offsets at each build): a j
+//! among the rows of the chunk or of the next one takes its reaction at once, straight onto
+//! the step's coupling loads (no store of its own to clear and add). Pairs of
 //! this list reuse the contact list's arrays (what re-sorts and checkpoints carry), of which
 //! only `xi` and `touching` are used: the Maxwell normal force as a vector f·n on i (its sign
 //! flips with the pair's orientation), and whether the pair was inside the cut-off at the
@@ -39,7 +40,7 @@ use crate::sim::step::coupling::{
     lightest_sphere, Coupling, CouplingStress, LoadsMut, COUPLING_DT_SAFETY,
 };
 use crate::sim::step::loads::ParticleLoads;
-use crate::sim::step::row_chunks::{run_chunks, ChunkTargets, ROW_CHUNK};
+use crate::sim::step::paired_chunks::{rows_for_offsets, run_paired_chunks};
 use bincode::Options;
 use rayon::prelude::*;
 
@@ -93,6 +94,8 @@ pub struct LubricationStage {
     /// The list's reach 2 R_max + its skin, m, once computed after a build (the radii change
     /// only through an invalidation, which rebuilds): the per-step margin check reads it.
     reach: Option<f64>,
+    /// Rows per chunk of the kernel, once computed for the current list (`paired_chunks`).
+    chunk_rows: Option<usize>,
 }
 
 /// The stage between two steps, as a checkpoint stores it (see `sim::checkpoint`).
@@ -124,6 +127,7 @@ impl LubricationStage {
             totals: LubricationTotals::default(),
             density,
             reach: None,
+            chunk_rows: None,
         }
     }
 
@@ -165,6 +169,7 @@ impl LubricationStage {
             keeps(norm2(l), (radius[i] + radius[j]) * keep_factor, margin)
         });
         self.reach = Some(self.list.reach(w));
+        self.chunk_rows = None;
         if !self.carried.is_empty() {
             let list = &mut self.list;
             for p in 0..list.len() {
@@ -222,7 +227,10 @@ impl LubricationStage {
     ) {
         let n = w.len();
         assert_eq!(loads.force.len(), n, "loads of this world");
-        let chunks = n.div_ceil(ROW_CHUNK);
+        let rows_per_chunk = *self
+            .chunk_rows
+            .get_or_insert_with(|| rows_for_offsets(&self.list.i, &self.list.j, n));
+        let chunks = n.div_ceil(rows_per_chunk);
         self.partial.resize(chunks, LubricationTotals::default());
         self.loads.prepare_reactions(n, chunks);
         let law = &self.law;
@@ -230,16 +238,16 @@ impl LubricationStage {
         assert_eq!(rows.len(), n + 1, "a film list of this world");
         let (force, torque) = (loads.force, loads.torque);
         let reactions = (&mut self.loads.reactions[..], self.loads.group_shift);
-        let targets = ChunkTargets::onto(
+        run_paired_chunks(
+            rows,
             pairs,
             &mut *force,
             &mut *torque,
             reactions,
             &mut self.partial,
+            rows_per_chunk,
+            &|pairs, out| film_chunk::<MAXWELL, FULL>(law, w, rows, pairs, out, dt),
         );
-        run_chunks(rows, targets, &|pairs, out| {
-            film_chunk::<MAXWELL, FULL>(law, w, rows, pairs, out, dt)
-        });
         self.loads.scatter_onto(force, torque);
         let mut total = LubricationTotals::default();
         for p in &self.partial {
@@ -375,6 +383,7 @@ impl Coupling for LubricationStage {
         }
         self.totals = saved.totals;
         self.reach = None;
+        self.chunk_rows = None;
         Ok(())
     }
 }

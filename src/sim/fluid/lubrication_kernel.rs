@@ -1,20 +1,20 @@
 //! The kernel of the lubrication films (issue 22), shaped like the dry contact pass
-//! (`step::forces`): fixed row chunks (`step::row_chunks`), each walking its rows' listed
-//! pairs testing distances only, without a branch on the cut-off (`film_chunk`); each pair
-//! inside the cut-off waits in a batch of `FILM_LANES` where the lubricated law runs lane by
-//! lane (`contact::lubricated_lanes`), which also adds the batch's stress and stiffness sums
-//! to per-lane totals (all of Σ f ⊗ l on a measured step, its diagonal otherwise); the
-//! batch's Maxwell forces are then stored in the pairs' `xi` slots (the per-pair state:
-//! checkpoints and re-sorts carry it; a pair's `touching` flag says it was inside the cut-off
-//! at the last evaluation, so that the walk reads and writes one byte per listed pair and
-//! clears the 24-byte force only of a pair that has just left) and its loads added in pair
-//! order to the chunk's row totals: the force and torque on i, and those on j too when j is
-//! one of the chunk's own rows (about half the films after the spatial sort: 60 % at N = 2000,
-//! 53 % at 16000), else a deferred reaction (scattered by `loads::ParticleLoads::scatter`
-//! after every chunk). The chunks are fixed rows, not the threads' shares, so each row's
-//! sum runs in the same order on any number of threads; the lanes' sums are added in lane
-//! order at the chunk's end and the chunks' in chunk order: the same bits on any number of
-//! threads.
+//! (`step::forces`): row chunks, each walking its rows' listed pairs testing distances only,
+//! without a branch on the cut-off (`film_chunk`); each pair inside the cut-off waits in a
+//! batch of `FILM_LANES` where the lubricated law runs lane by lane
+//! (`contact::lubricated_lanes`), which also adds the batch's stress and stiffness sums to
+//! per-lane totals (all of Σ f ⊗ l on a measured step, its diagonal otherwise); the batch's
+//! Maxwell forces are then stored in the pairs' `xi` slots (the per-pair state: checkpoints
+//! and re-sorts carry it; a pair's `touching` flag says it was inside the cut-off at the last
+//! evaluation, so that the walk reads and writes one byte per listed pair and clears the
+//! 24-byte force only of a pair that has just left) and its loads added in pair order to the
+//! row totals the chunk owns: the force and torque on i, and those on j too when j is one of
+//! those rows, else a deferred reaction (scattered by `loads::ParticleLoads::scatter_onto`
+//! after every chunk). The stage runs the chunks in two phases (`step::paired_chunks`), so a
+//! chunk owns its own rows and the next chunk's, which hold nearly every j (all but 2–4 % of
+//! the films, those across the periodic wrap); each row's sum runs in the same order on any
+//! number of threads, the lanes' sums are added in lane order at the chunk's end and the
+//! chunks' in chunk order: the same bits on any number of threads.
 
 use crate::sim::base::lanes::get3;
 use crate::sim::base::vec3::*;
@@ -124,8 +124,8 @@ impl FilmOut<'_> {
             self.row_torque[row] = add(self.row_torque[row], axpy(roll, ri, lever));
             let j = targets[k];
             let (force_j, torque_j) = (scale(f, -1.0), sub(scale(lever, rj), roll));
-            // j among the chunk's rows: its total takes the reaction now (a branch taken about
-            // half the time: cheaper than the reaction's 56-byte store and its scatter).
+            // j among the rows the chunk owns (nearly always): its total takes the reaction now,
+            // instead of a 56-byte store and its scatter.
             let local = (j as usize).wrapping_sub(first);
             if local < n_rows {
                 self.row_force[local] = add(self.row_force[local], force_j);
@@ -203,7 +203,8 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     assert!(m <= u32::MAX as usize, "local pair indices fit in u32");
     let base = rows[out.first] as usize;
     let first = out.first;
-    let n_rows = out.force.len();
+    let n_rows = out.rows;
+    assert!(n_rows <= out.force.len(), "totals for the chunk's own rows");
     let motion = Motion {
         js,
         radius,

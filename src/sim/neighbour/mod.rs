@@ -141,6 +141,20 @@ impl<'a> PairsMut<'a> {
     pub fn is_empty(&self) -> bool {
         self.j.is_empty()
     }
+    /// The same views, borrowed for a shorter while (a pass that runs in phases).
+    pub fn reborrow(&mut self) -> PairsMut<'_> {
+        PairsMut {
+            i: self.i,
+            j: self.j,
+            m_eff: self.m_eff,
+            touching: &mut *self.touching,
+            xi: &mut *self.xi,
+            force: &mut *self.force,
+            lever: &mut *self.lever,
+            roll: &mut *self.roll,
+        }
+    }
+
     /// The first `mid` pairs and the rest.
     pub fn split_at(self, mid: usize) -> (PairsMut<'a>, PairsMut<'a>) {
         let (i0, i1) = self.i.split_at(mid);

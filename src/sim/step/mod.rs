@@ -14,6 +14,7 @@ pub mod forces;
 pub mod integrate;
 pub mod loads;
 pub mod pair_batch;
+pub mod paired_chunks;
 pub mod pipeline;
 pub mod row_chunks;
 pub mod timestep;

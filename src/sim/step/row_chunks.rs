@@ -1,6 +1,6 @@
 //! The fixed row chunks of a pair kernel and the outputs each owns (the contact pass of
-//! `forces` and the lubrication films of `fluid::lubrication`): a chunk computes the pairs of
-//! `ROW_CHUNK` consecutive rows (the pairs whose first member is one of its particles, a
+//! `forces`; the lubrication films run theirs in two phases, `paired_chunks`, and share the
+//! `RowLoads` view): a chunk computes the pairs of `ROW_CHUNK` consecutive rows (the pairs whose first member is one of its particles, a
 //! contiguous range of a list sorted by i), owns those particles' load totals, defers the
 //! reactions on the second members to its own list (`loads`) and returns its sums. The run
 //! is halved between two rayon tasks down to single chunks: no per-step allocation, and each
@@ -26,9 +26,12 @@ pub struct ChunkTargets<'a, S> {
 }
 
 /// Where one chunk's rows put their loads: the totals of rows `first..first + force.len()`
-/// and the reactions on the second members.
+/// (its own and any others it may add to) and the reactions on the other second members.
 pub struct RowLoads<'a> {
     pub first: usize,
+    /// The chunk's own rows (`first..first + rows`); the totals may reach further
+    /// (`paired_chunks`: the next chunk's rows too).
+    pub rows: usize,
     pub force: &'a mut [V3],
     pub torque: &'a mut [V3],
     pub reactions: &'a mut ReactionList,
@@ -132,6 +135,7 @@ pub fn run_chunks<S: Send>(
     if count == 1 {
         let out_rows = RowLoads {
             first: t.first_chunk * ROW_CHUNK,
+            rows: t.force.len(),
             force: t.force,
             torque: t.torque,
             reactions: &mut t.reactions[0],
