@@ -1,10 +1,11 @@
 //! The fixed row chunks of a pair kernel and the outputs each owns (the contact pass of
 //! `forces`; the lubrication films run theirs in two phases, `paired_chunks`, and share the
-//! `RowLoads` view): a chunk computes the pairs of `ROW_CHUNK` consecutive rows (the pairs whose first member is one of its particles, a
-//! contiguous range of a list sorted by i), owns those particles' load totals, defers the
-//! reactions on the second members to its own list (`loads`) and returns its sums. The run
-//! is halved between two rayon tasks down to single chunks: no per-step allocation, and each
-//! chunk's work and outputs are the same whichever thread takes it.
+//! `RowLoads` view): a chunk computes the pairs of `ROW_CHUNK` consecutive rows (the pairs
+//! whose first member is one of its particles, a contiguous range of a list sorted by i), owns
+//! those particles' load totals, defers the reactions on the second members to its own list
+//! (`loads`) and returns its sums. The run is halved between two rayon tasks down to single
+//! chunks: no per-step allocation, and each chunk's work and outputs are the same whichever
+//! thread takes it.
 
 use crate::sim::base::vec3::V3;
 use crate::sim::neighbour::PairsMut;
