@@ -3,7 +3,7 @@
 //! state, so that a change to the kernel is timed without the run's feedback (a variant that
 //! changes the forces changes the packing, and with it the cost of every later step) and
 //! without the contact pass or the integrator. Prints the time per pass, per film inside the
-//! cut-off, and the films listed and inside.
+//! cut-off, the films listed and inside, the rows per chunk and the reactions deferred.
 //!
 //! `cargo run --release --example bench_film_pass [-- N [PASSES [ROUNDS [THREADS]]]]`
 //! (defaults 2000, 50, 9, 1): the median of ROUNDS timings of PASSES passes each.
@@ -63,10 +63,12 @@ fn main() {
     times.sort_by(|a, b| a.partial_cmp(b).unwrap());
     let t = times[times.len() / 2];
     let inside = stage.totals.pairs;
+    let (rows, deferred) = stage.chunking();
     println!(
-        "N {n} threads {threads}: film pass {:.1} us ({:.2} ns per film inside; {} listed, {inside:.0} inside)",
+        "N {n} threads {threads}: film pass {:.1} us ({:.2} ns per film inside; {} listed, {inside:.0} inside; {} rows per chunk, {deferred} reactions deferred)",
         t * 1e6,
         t * 1e9 / inside,
-        stage.list.len()
+        stage.list.len(),
+        rows.unwrap_or(0)
     );
 }

@@ -256,6 +256,13 @@ impl LubricationStage {
         self.totals = total;
     }
 
+    /// Rows per chunk of the kernel for the current list (`paired_chunks`), and the films of
+    /// the last evaluation whose reaction on j was deferred (j beyond the rows its chunk owns).
+    pub fn chunking(&self) -> (Option<usize>, usize) {
+        let deferred = self.loads.reactions.iter().map(|r| r.items.len()).sum();
+        (self.chunk_rows, deferred)
+    }
+
     /// Add each particle's lubrication force and torque of the last `forces` evaluation to
     /// `loads`.
     pub fn add_pair_loads(&self, w: &World, loads: LoadsMut<'_>) {
