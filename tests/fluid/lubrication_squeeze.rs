@@ -65,8 +65,8 @@ fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
     let mut stage = LubricationStage::new(law, scheme, A, 0.15 * A, RHO);
     stage.build(&w);
     assert_eq!(stage.list.len(), 1);
-    // The Maxwell element already carries F (n from j = 1 to i = 0 is −y).
-    stage.list.xi[0] = [0.0, -FORCE, 0.0];
+    // The Maxwell element already carries F (along n, apart).
+    stage.list.normal[0] = FORCE;
     let (mut disp, mut partial) = (vec![[0.0; 3]; 2], Vec::new());
     let mut loads = ParticleLoads::default();
     let mut out = Vec::with_capacity(steps);
@@ -88,7 +88,7 @@ fn squeeze(scheme: NormalLubricationScheme, steps: usize) -> Vec<(f64, f64)> {
         // The spheres never touch: the lubrication loads are all the loads.
         advance(&mut w, &loads, &mut disp, &mut partial, DT);
         let h = w.pos[1][1] - w.pos[0][1] - 2.0 * A;
-        let f = -stage.list.xi[0][1];
+        let f = stage.list.normal[0];
         let u = match scheme {
             NormalLubricationScheme::Maxwell => h + f / STIFFNESS,
             NormalLubricationScheme::Explicit => h,

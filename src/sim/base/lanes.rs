@@ -100,11 +100,26 @@ pub fn exp_m1_nonpositive(x: f64) -> f64 {
     let x = x.max(EXP_M1_FLOOR);
     let k = (x * INV_LN2).round_ties_even();
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let mut q = INV_FACT[11];
-    for c in INV_FACT[..11].iter().rev() {
-        q = q.mul_add(r, *c);
-    }
-    let p = (r * r).mul_add(q, r);
+    // q = Σ_{n<12} INV_FACT[n] rⁿ by Estrin's scheme: four dependent multiply-adds instead of
+    // Horner's eleven (the relaxation sits on the lubrication law's longest chain).
+    let c = &INV_FACT;
+    let (r2, pair) = (r * r, |n: usize| c[n + 1].mul_add(r, c[n]));
+    let (r4, p01, p23, p45, p67, p89, p1011) = (
+        r2 * r2,
+        pair(0),
+        pair(2),
+        pair(4),
+        pair(6),
+        pair(8),
+        pair(10),
+    );
+    let (q03, q47, q811) = (
+        p23.mul_add(r2, p01),
+        p67.mul_add(r2, p45),
+        p1011.mul_add(r2, p89),
+    );
+    let q = q811.mul_add(r4 * r4, q47.mul_add(r4, q03));
+    let p = r2.mul_add(q, r);
     // 2^k from the bits of k + 2^52 + 1023 (whose low bits are k + 1023 ∈ [930, 1023]):
     // the same bits as ((k as i64 + 1023) << 52), without a float-to-integer conversion
     // (Rust's saturating one does not vectorise).

@@ -38,8 +38,8 @@ pub struct FilmInput {
     pub dv: V3,
     pub wi: V3,
     pub wj: V3,
-    /// The stored Maxwell force as a vector f·n on i, N.
-    pub xi: V3,
+    /// The stored Maxwell force along n on i, N (positive apart).
+    pub f: f64,
 }
 
 /// The inputs of a batch, lane-major.
@@ -52,52 +52,36 @@ pub struct FilmLanes {
     dv: F3,
     wi: F3,
     wj: F3,
-    xi: F3,
+    f_prev: F1,
 }
 
 impl FilmLanes {
     /// Put one pair into lane k.
     #[inline(always)]
     pub fn set(&mut self, k: usize, p: &FilmInput) {
-        self.set_branch(k, p.l, p.rj);
-        self.set_rest(k, p.r2, p.ri, p.dv, p.wi, p.wj, p.xi);
+        self.set_branch(k, p.l, p.r2, p.rj);
+        self.set_rest(k, p.ri, p.dv, p.wi, p.wj, p.f);
     }
 
-    /// Put a pair's branch vector and second radius into lane k (the kernel stages every
-    /// listed pair's this way and keeps the lane only if the pair is inside the cut-off).
+    /// Put a pair's branch vector, |l|² and second radius into lane k (the kernel stages
+    /// every listed pair's this way and keeps the lane only if the pair is inside the
+    /// cut-off).
     #[inline(always)]
-    pub fn set_branch(&mut self, k: usize, l: V3, rj: f64) {
+    pub fn set_branch(&mut self, k: usize, l: V3, r2: f64, rj: f64) {
         set3(&mut self.l, k, l);
+        self.r2[k] = r2;
         self.rj[k] = rj;
     }
 
-    /// Put the rest of a pair into lane k: |l|², the first radius, the motion and the stored
+    /// Put the rest of a pair into lane k: the first radius, the motion and the stored
     /// Maxwell force (gathered for the kept lanes only).
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub fn set_rest(&mut self, k: usize, r2: f64, ri: f64, dv: V3, wi: V3, wj: V3, xi: V3) {
-        self.r2[k] = r2;
+    pub fn set_rest(&mut self, k: usize, ri: f64, dv: V3, wi: V3, wj: V3, f_prev: f64) {
         self.ri[k] = ri;
         set3(&mut self.dv, k, dv);
         set3(&mut self.wi, k, wi);
         set3(&mut self.wj, k, wj);
-        set3(&mut self.xi, k, xi);
-    }
-
-    /// The branch vector staged in lane k, m.
-    #[inline(always)]
-    pub fn l(&self, k: usize) -> V3 {
-        get3(&self.l, k)
-    }
-
-    /// The radii of lane k's pair, m.
-    #[inline(always)]
-    pub fn ri(&self, k: usize) -> f64 {
-        self.ri[k]
-    }
-    #[inline(always)]
-    pub fn rj(&self, k: usize) -> f64 {
-        self.rj[k]
+        self.f_prev[k] = f_prev;
     }
 
     /// Fill lanes `from..FILM_LANES` with copies of lane 0 (a partial batch computes whole
@@ -112,7 +96,7 @@ impl FilmLanes {
             dv: get3(&self.dv, 0),
             wi: get3(&self.wi, 0),
             wj: get3(&self.wj, 0),
-            xi: get3(&self.xi, 0),
+            f: self.f_prev[0],
         };
         for k in from..FILM_LANES {
             self.set(k, &p);
@@ -120,16 +104,15 @@ impl FilmLanes {
     }
 }
 
-/// The outputs of a batch, lane-major: the normal force on i (also the Maxwell force to
-/// store), the total force on i (normal + tangential) and the two torques as the pair slot
-/// encodes them: lever = (T_i + T_j)/(R_i + R_j) and roll = T_i − R_i·lever, so that T_i =
-/// R_i·lever + roll and T_j = R_j·lever − roll.
+/// The outputs of a batch, lane-major: the normal force on i along n (also the Maxwell force
+/// to store), the total force on i (normal + tangential; −force on j) and the torques on i
+/// and on j, so that the kernel only adds them up.
 #[derive(Clone, Copy, Default)]
 pub struct FilmResponseLanes {
-    pub normal: F3,
+    pub normal: F1,
     pub force: F3,
-    pub lever: F3,
-    pub roll: F3,
+    pub torque_i: F3,
+    pub torque_j: F3,
 }
 
 /// The batch's share of the film sums, kept per lane across the batches of one row chunk
@@ -268,7 +251,9 @@ fn film_lanes<const MAXWELL: bool, const FULL: bool, const PADDED: bool>(
         // Normal element (seed 000 eq. 11 exact update, or the explicit dashpot), ν = c_n a²/u.
         let floor = c.roughness * a;
         let (u, inv_u, f, k_step) = if MAXWELL {
-            let f_prev = dot(get3(&inp.xi, k), n);
+            // The force along n carried over from the last step (a scalar: the element acts
+            // along the line of centres, whatever its turn since).
+            let f_prev = inp.f_prev[k];
             let u = (h + f_prev * c.inv_k).max(floor);
             let inv_u = 1.0 / u;
             let nu = c.c_n * a2 * inv_u;
@@ -284,9 +269,14 @@ fn film_lanes<const MAXWELL: bool, const FULL: bool, const PADDED: bool>(
         };
         // Tangential force (seed 000 eq. 4) and the torques' resistances (eqs. 5–6), zero
         // for u ≥ a (sheet §1.4–1.5).
-        let ln_au = ln(a * inv_u);
+        // ln(a/u) and ln((2a + u)/u) from t ≈ u/a, which does not wait for 1/u; t's rounding
+        // δ = (u − t a)/a (exact by the fused multiply-add) corrected to first order, δ/t ≈
+        // (u − t a)/u, so that ln(a/u) keeps its accuracy as u → a, where it vanishes.
+        let t = u * inv_a;
+        let ln_t = ln(t) + (-t).mul_add(a, u) * inv_u;
+        let ln_au = -ln_t;
         let wide = 2.0 * a + u;
-        let nu_t = c.c_fa * (wide * ln(wide * inv_u) - 2.0 * a) + c.c_jo * a * ln_au;
+        let nu_t = c.c_fa * (wide * (ln(2.0 + t) - ln_t) - 2.0 * a) + c.c_jo * a * ln_au;
         let thin = u < a;
         let a2_ln = a2 * ln_au;
         let c_r = if thin {
@@ -301,16 +291,15 @@ fn film_lanes<const MAXWELL: bool, const FULL: bool, const PADDED: bool>(
         // c_r (w − w_n n) + c_t w_n n, the rolling and twisting resistances' torque on i.
         let w_n = dot(w_rel, n);
         let resist = axpy(scale(w_rel, c_r), (c_t - c_r) * w_n, n);
-        // T_i = −(R_i + h/2) n × f − resist and T_j = −(R_j + h/2) n × f + resist, as the
-        // slot's lever = (T_i + T_j)/(R_i + R_j) = −(d/(R_i + R_j)) n × f and roll = T_i −
-        // R_i·lever = (h (R_i − R_j)/(2 (R_i + R_j))) n × f − resist.
-        let lever = scale(n_x_f, -d * inv_2a);
-        let roll = sub(scale(n_x_f, half * (ri - rj) * inv_2a), resist);
+        // T_i = −(R_i + h/2) n × f − resist and T_j = −(R_j + h/2) n × f + resist, f the
+        // shear force on i acting at the mid-gap point (sheet §1.6).
+        let torque_i = sub(scale(n_x_f, -(ri + half)), resist);
+        let torque_j = add(scale(n_x_f, -(rj + half)), resist);
         let normal = scale(n, f);
-        set3(&mut out.normal, k, normal);
+        out.normal[k] = f;
         set3(&mut out.force, k, add(normal, shear));
-        set3(&mut out.lever, k, lever);
-        set3(&mut out.roll, k, roll);
+        set3(&mut out.torque_i, k, torque_i);
+        set3(&mut out.torque_j, k, torque_j);
         // The sums of the filled lanes (a padded lane weighs zero).
         let (wn, ws, wk) = if PADDED {
             let weight = if k < filled { 1.0 } else { 0.0 };
@@ -357,6 +346,7 @@ mod tests {
         let dir = [u(1.0), u(1.0), u(1.0)];
         let gap = 0.5 * (ri + rj) * (0.6 + u(0.62));
         let l = scale(dir, (ri + rj + gap) / norm2(dir).sqrt());
+        let f = u(1e-4);
         let mut v = |s: f64| [u(s), u(s), u(s)];
         FilmInput {
             l,
@@ -366,7 +356,7 @@ mod tests {
             dv: v(0.01),
             wi: v(20.0),
             wj: v(20.0),
-            xi: v(1e-4),
+            f,
         }
     }
 
@@ -463,28 +453,26 @@ mod tests {
                         shear_rate,
                     }
                     .kinematics();
-                    let (r, f) = m.respond(&pair, dot(p.xi, pair.n), dt);
+                    let (r, f) = m.respond(&pair, p.f, dt);
                     let e = m.lubrication.respond(&pair, None);
                     expected.add_pair(&r, p.l);
-                    for (out, r, f) in [(&maxwell, r, scale(pair.n, f)), (&explicit, e, e.normal)] {
+                    for (out, r, f) in [(&maxwell, r, f), (&explicit, e, dot(e.normal, pair.n))] {
                         let force_scale = norm2(r.normal).sqrt() + norm2(r.shear).sqrt();
                         let torque_scale =
                             norm2(r.torque_i).sqrt() + norm2(r.torque_j).sqrt() + 1e-30;
-                        assert!(close(get3(&out.normal, k), f, force_scale), "lane {k}");
+                        assert!((out.normal[k] - f).abs() <= 1e-13 * force_scale, "lane {k}");
                         let total = add(r.normal, r.shear);
                         assert!(close(get3(&out.force, k), total, force_scale));
-                        let lever = get3(&out.lever, k);
-                        // The slot's encoding: T_i = R_i·lever + roll, T_j = R_j·lever − roll.
-                        let roll = get3(&out.roll, k);
-                        let ti = axpy(roll, p.ri, lever);
-                        let tj = sub(scale(lever, p.rj), roll);
-                        assert!(close(ti, r.torque_i, torque_scale));
-                        assert!(close(tj, r.torque_j, torque_scale));
+                        assert!(
+                            close(get3(&out.torque_i, k), r.torque_i, torque_scale),
+                            "{:?} {:?} {torque_scale}",
+                            get3(&out.torque_i, k),
+                            r.torque_i
+                        );
+                        assert!(close(get3(&out.torque_j, k), r.torque_j, torque_scale));
                     }
                     let a = 0.5 * (p.ri + p.rj);
-                    let u = m
-                        .lubrication
-                        .gap(m.maxwell.fluid_gap(pair.h, dot(p.xi, pair.n)), a);
+                    let u = m.lubrication.gap(m.maxwell.fluid_gap(pair.h, p.f), a);
                     let nu = m.lubrication.normal_resistance(a, u);
                     let k_step = -nu * (-m.maxwell.stiffness * dt / nu).exp_m1() / dt;
                     yy += k_step * pair.n[1] * pair.n[1] * p.l[1] * p.l[1];

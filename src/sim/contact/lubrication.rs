@@ -17,6 +17,14 @@ use std::f64::consts::PI;
 pub const ROLLING_PREFACTOR_SEED: f64 = 1.5;
 /// Second rolling-torque coefficient of seed 000 eq. 5 (sheet §1.4), multiplies (h/a) ln(a/h).
 pub(crate) const ROLLING_LINEAR_COEF: f64 = 63.0 / 500.0;
+
+/// ln(a/h) as ln(1 + (a − h)/h): a − h is exact near h = a, where the logarithm vanishes, so
+/// it keeps its relative accuracy there (ln of the rounded ratio a/h loses it: 4e-10 at
+/// h = a(1 − 3e-4)).
+#[inline]
+pub fn ln_ratio(a: f64, h: f64) -> f64 {
+    ((a - h) / h).ln_1p()
+}
 /// Default gap cut-off in mean radii when a scene gives none (issue 6: "a fraction of the
 /// mean radius").
 pub const DEFAULT_CUTOFF: f64 = 0.5;
@@ -151,7 +159,7 @@ impl Lubrication {
                 let d = 2.0 * a + gap;
                 0.5 * PI * self.viscosity * (-2.0 * a + d * (d / gap).ln())
             }
-            TangentialLubrication::JeffreyOnishi => PI * self.viscosity * a * (a / gap).ln(),
+            TangentialLubrication::JeffreyOnishi => PI * self.viscosity * a * ln_ratio(a, gap),
             TangentialLubrication::Off => 0.0,
         }
     }
@@ -163,7 +171,7 @@ impl Lubrication {
         if !self.rolling || gap >= a {
             return 0.0;
         }
-        let l = (a / gap).ln();
+        let l = ln_ratio(a, gap);
         PI * self.viscosity
             * a.powi(3)
             * (self.rolling_prefactor * l + ROLLING_LINEAR_COEF * (gap / a) * l)
@@ -176,7 +184,7 @@ impl Lubrication {
         if !self.twisting || gap >= a {
             return 0.0;
         }
-        PI * self.viscosity * a * a * gap * (a / gap).ln()
+        PI * self.viscosity * a * a * gap * ln_ratio(a, gap)
     }
 
     /// Full response of one pair with the normal force given explicitly, ν_n(h)·vn

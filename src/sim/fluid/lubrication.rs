@@ -15,13 +15,14 @@
 //! deferred reactions on j, `step::loads`), except that its chunks run in two phases
 //! (`step::paired_chunks`, rows per chunk from the list's index offsets at each build): a j
 //! among the rows of the chunk or of the next one takes its reaction at once, straight onto
-//! the step's coupling loads (no store of its own to clear and add). Pairs of
-//! this list reuse the contact list's arrays (what re-sorts and checkpoints carry), of which
-//! only `xi` and `touching` are used: the Maxwell normal force as a vector f·n on i (its sign
-//! flips with the pair's orientation), and whether the pair was inside the cut-off at the
-//! last evaluation (`xi` is zero where it is not); the loads need no per-pair output
-//! (`force`, `lever` and `roll` stay zero). The history is carried across rebuilds and re-sorts keyed by the global particle
-//! ids (a sorted merge), so this stage never touches the contact list's own carry-over.
+//! the step's coupling loads (no store of its own to clear and add). The list is a
+//! `PairList` keeping a scalar history per pair (`normal`: the Maxwell force f along n, on i,
+//! positive apart; a scalar because the element acts along the line of centres, so it does
+//! not flip when i and j swap), of which `touching` says whether the pair was inside the
+//! cut-off at the last evaluation (`normal` is zero where it is not); the loads need no
+//! per-pair output (`xi`, `force`, `lever` and `roll` stay zero). The history is carried
+//! across rebuilds and re-sorts keyed by the global particle ids (a sorted merge), so this
+//! stage never touches the contact list's own carry-over.
 //!
 //! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
 //! lubrication forces, reduced per fixed chunk of rows (deterministic whatever the threads).
@@ -44,33 +45,18 @@ use crate::sim::step::paired_chunks::{rows_for_offsets, run_paired_chunks};
 use bincode::Options;
 use rayon::prelude::*;
 
-/// A lubricated pair carried across a rebuild, by global ids (lo < hi), oriented with the
-/// lower id as i: the Maxwell force vector. Swapping i and j flips it.
+/// A lubricated pair carried across a rebuild, by global ids (lo < hi): the Maxwell force
+/// along n, the same whichever member is i.
 #[derive(Clone, Copy, Debug)]
 struct CarriedFilm {
     key: u64,
-    xi: V3,
-}
-
-impl CarriedFilm {
-    fn flipped(self, flip: bool) -> CarriedFilm {
-        if !flip {
-            return self;
-        }
-        CarriedFilm {
-            xi: scale(self.xi, -1.0),
-            ..self
-        }
-    }
+    normal: f64,
 }
 
 #[inline(always)]
-fn id_key(a: u32, b: u32) -> (u64, bool) {
-    if a < b {
-        (((a as u64) << 32) | b as u64, false)
-    } else {
-        (((b as u64) << 32) | a as u64, true)
-    }
+fn id_key(a: u32, b: u32) -> u64 {
+    let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+    ((lo as u64) << 32) | hi as u64
 }
 
 /// The lubrication list, its history and its last sums.
@@ -98,10 +84,13 @@ pub struct LubricationStage {
     chunk_rows: Option<usize>,
 }
 
-/// The stage between two steps, as a checkpoint stores it (see `sim::checkpoint`).
+/// The stage between two steps, as a checkpoint stores it (see `sim::checkpoint`): the
+/// film list by global ids, each pair's Maxwell force along n (in the list's order) and the
+/// last sums.
 #[derive(serde::Serialize, serde::Deserialize)]
 struct SavedStage {
     pairs: SavedPairs,
+    normal: Vec<f64>,
     totals: LubricationTotals,
 }
 
@@ -116,7 +105,8 @@ impl LubricationStage {
         density: f64,
     ) -> LubricationStage {
         LubricationStage {
-            list: PairList::new(law.lubrication.cutoff * r_max + margin, true),
+            list: PairList::new(law.lubrication.cutoff * r_max + margin, true)
+                .keeping_normal_history(),
             law,
             scheme,
             margin,
@@ -141,15 +131,13 @@ impl LubricationStage {
         self.carried.clear();
         let list = &self.list;
         for p in 0..list.len() {
-            if list.xi[p] == [0.0; 3] {
+            if list.normal[p] == 0.0 {
                 continue;
             }
-            let (key, flip) = id_key(w.id[list.i[p] as usize], w.id[list.j[p] as usize]);
-            let c = CarriedFilm {
-                key,
-                xi: list.xi[p],
-            };
-            self.carried.push(c.flipped(flip));
+            self.carried.push(CarriedFilm {
+                key: id_key(w.id[list.i[p] as usize], w.id[list.j[p] as usize]),
+                normal: list.normal[p],
+            });
         }
         self.carried.sort_unstable_by_key(|c| c.key);
     }
@@ -173,9 +161,9 @@ impl LubricationStage {
         if !self.carried.is_empty() {
             let list = &mut self.list;
             for p in 0..list.len() {
-                let (key, flip) = id_key(w.id[list.i[p] as usize], w.id[list.j[p] as usize]);
+                let key = id_key(w.id[list.i[p] as usize], w.id[list.j[p] as usize]);
                 if let Ok(k) = self.carried.binary_search_by_key(&key, |c| c.key) {
-                    list.xi[p] = self.carried[k].flipped(flip).xi;
+                    list.normal[p] = self.carried[k].normal;
                     list.touching[p] = true;
                 }
             }
@@ -184,7 +172,7 @@ impl LubricationStage {
         self.saved = false;
     }
 
-    /// Evaluate every listed pair: the Maxwell forces into `xi`, the loads into the stage's
+    /// Evaluate every listed pair: the Maxwell forces into `normal`, the loads into the stage's
     /// own store (read by `add_pair_loads`), the sums into `totals` (all of them).
     pub fn forces(&mut self, w: &World, dt: f64) {
         let n = w.len();
@@ -204,7 +192,7 @@ impl LubricationStage {
         (self.loads.force, self.loads.torque) = (force, torque);
     }
 
-    /// Evaluate every listed pair: the Maxwell forces into `xi`, each particle's lubrication
+    /// Evaluate every listed pair: the Maxwell forces into `normal`, each particle's lubrication
     /// force and torque added to `loads` (in a fixed order: its chunk's pairs in pair order,
     /// then the other chunks' reactions in chunk order), the sums into `totals` — all of Σ f ⊗ l only if `full` (a
     /// measured step), else only its diagonal (what the stress controllers read) and the
@@ -361,12 +349,12 @@ impl Coupling for LubricationStage {
         self.totals.pairs as usize
     }
 
-    /// Every slot of the film list (the Maxwell force vector in `xi`) by global ids, its
-    /// build count and the sums of its last evaluation (the barostat reads them at the next
-    /// step).
+    /// Every slot of the film list by global ids, its build count, the pairs' Maxwell forces
+    /// and the sums of its last evaluation (the barostat reads them at the next step).
     fn save(&self, w: &World) -> Vec<u8> {
         let saved = SavedStage {
             pairs: SavedPairs::of(&self.list, w),
+            normal: self.list.normal.clone(),
             totals: self.totals,
         };
         // Plain numbers into memory: bincode fails only on maps and size limits, neither here.
@@ -379,14 +367,22 @@ impl Coupling for LubricationStage {
         let saved: SavedStage = state_codec()
             .deserialize(bytes)
             .map_err(|e| format!("lubrication films do not decode: {e}"))?;
+        if saved.normal.len() != saved.pairs.slots.len() {
+            return Err(format!(
+                "lubrication films: {} Maxwell forces for {} pairs",
+                saved.normal.len(),
+                saved.pairs.slots.len()
+            ));
+        }
         saved
             .pairs
             .install(&mut self.list, local, inv_mass)
             .map_err(|m| format!("lubrication list: {m}"))?;
+        self.list.normal = saved.normal;
         // A pair has a history exactly where its force is nonzero (what `save_history`
         // carries too), whichever flags the record holds.
-        for (inside, xi) in self.list.touching.iter_mut().zip(&self.list.xi) {
-            *inside = *xi != [0.0; 3];
+        for (inside, f) in self.list.touching.iter_mut().zip(&self.list.normal) {
+            *inside = *f != 0.0;
         }
         self.totals = saved.totals;
         self.reach = None;
@@ -439,4 +435,79 @@ pub fn lubricated_normal(
         lubrication,
         maxwell: MaxwellNormal::new(maxwell_stiffness(params))?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::contact::lubrication::TangentialLubrication;
+    use crate::sim::state::cell::LeesEdwardsCell;
+
+    /// A re-sort that reverses the particles' order swaps every pair's members (i < j in
+    /// local indices); the Maxwell force along n must come back on the same pair (by global
+    /// ids) with the same value — the scalar does not flip, since n flips with the members —
+    /// and with the pair marked as having a history.
+    #[test]
+    fn the_maxwell_forces_survive_a_resort_that_swaps_every_pair() {
+        let r = 5e-4;
+        let cell = LeesEdwardsCell {
+            l: [20.0 * r; 3],
+            offset: 0.0,
+        };
+        // A row of five spheres, gaps 0.1 r: each touches the films of its two neighbours.
+        let pos: Vec<V3> = (0..5)
+            .map(|k| [r * (2.0 + 2.1 * k as f64), 5.0 * r, 5.0 * r])
+            .collect();
+        let mut w = World::new(cell, pos, vec![r; 5], 2500.0);
+        let law = LubricatedNormal {
+            lubrication: Lubrication::new(
+                1.0,
+                TangentialLubrication::FrankelAcrivos,
+                true,
+                true,
+                0.01,
+                0.5,
+            )
+            .unwrap(),
+            maxwell: MaxwellNormal::new(100.0).unwrap(),
+        };
+        let mut stage =
+            LubricationStage::new(law, NormalLubricationScheme::Maxwell, r, 0.15 * r, 2500.0);
+        stage.build(&w);
+        assert_eq!(stage.list.len(), 4, "the four neighbouring films");
+        let by_ids = |stage: &LubricationStage, w: &World| -> Vec<(u64, f64, bool)> {
+            let mut v: Vec<(u64, f64, bool)> = (0..stage.list.len())
+                .map(|p| {
+                    let (i, j) = (stage.list.i[p] as usize, stage.list.j[p] as usize);
+                    (
+                        id_key(w.id[i], w.id[j]),
+                        stage.list.normal[p],
+                        stage.list.touching[p],
+                    )
+                })
+                .collect();
+            v.sort_by_key(|e| e.0);
+            v
+        };
+        for p in 0..4 {
+            stage.list.normal[p] = 1e-6 * (p as f64 + 1.0) * if p % 2 == 0 { 1.0 } else { -1.0 };
+            stage.list.touching[p] = true;
+        }
+        let before = by_ids(&stage, &w);
+        stage.before_resort(&w);
+        let reversed: Vec<u32> = (0..5).rev().collect();
+        w.permute(&reversed);
+        stage.after_rebuild(&w);
+        assert_eq!(by_ids(&stage, &w), before);
+        // And the members did swap: the pair of global ids (0, 1) now has i = 1's local index.
+        let p01 = (0..4)
+            .find(|&p| {
+                id_key(
+                    w.id[stage.list.i[p] as usize],
+                    w.id[stage.list.j[p] as usize],
+                ) == id_key(0, 1)
+            })
+            .unwrap();
+        assert_eq!(w.id[stage.list.i[p01] as usize], 1);
+    }
 }

@@ -4,10 +4,10 @@
 //! batch of `FILM_LANES` where the lubricated law runs lane by lane
 //! (`contact::lubricated_lanes`), which also adds the batch's stress and stiffness sums to
 //! per-lane totals (all of Σ f ⊗ l on a measured step, its diagonal otherwise); the batch's
-//! Maxwell forces are then stored in the pairs' `xi` slots (the per-pair state: checkpoints
-//! and re-sorts carry it; a pair's `touching` flag says it was inside the cut-off at the last
-//! evaluation, so that the walk reads and writes one byte per listed pair and clears the
-//! 24-byte force only of a pair that has just left) and its loads added in pair order to the
+//! Maxwell forces along n are then stored in the list's `normal` (the per-pair state:
+//! checkpoints and re-sorts carry it; a pair's `touching` flag says it was inside the cut-off
+//! at the last evaluation, so that the walk reads and writes one byte per listed pair and
+//! clears the force only of a pair that has just left) and its loads added in pair order to the
 //! row totals the chunk owns: the force and torque on i, and those on j too when j is one of
 //! those rows, else a deferred reaction (scattered by `loads::ParticleLoads::scatter_onto`
 //! after every chunk). The stage runs the chunks in two phases (`step::paired_chunks`), so a
@@ -58,7 +58,8 @@ struct Motion<'a> {
 /// A chunk's outputs: the pairs' Maxwell forces, its rows' loads and reactions (written into
 /// the list's spare capacity, one slot per pair of the chunk at most), and its sums per lane.
 struct FilmOut<'a> {
-    xi: &'a mut [V3],
+    /// The pairs' Maxwell forces along n (the list's `normal`).
+    normal: &'a mut [f64],
     /// Whether each pair was inside the cut-off at the last evaluation (the list's
     /// `touching` flags).
     inside: &'a mut [bool],
@@ -83,7 +84,6 @@ impl FilmOut<'_> {
         motion: &Motion<'_>,
         shear_rate: f64,
     ) {
-        let n_rows = self.row_force.len();
         let Batch { lanes, resp, meta } = batch;
         let Motion {
             js,
@@ -92,48 +92,43 @@ impl FilmOut<'_> {
             omega,
             first,
         } = *motion;
-        let mut targets = [0u32; FILM_LANES];
         for (k, m) in meta.iter().enumerate().take(filled) {
             let (i, j) = (first + m.row as usize, js[m.q as usize] as usize);
-            targets[k] = j as u32;
             lanes.set_rest(
                 k,
-                norm2(lanes.l(k)),
                 radius[i],
                 sub(vel[i], vel[j]),
                 omega[i],
                 omega[j],
-                self.xi[m.q as usize],
+                self.normal[m.q as usize],
             );
         }
         if filled < FILM_LANES {
             lanes.pad(filled);
         }
         respond_film_lanes::<MAXWELL, FULL>(c, lanes, filled, shear_rate, resp, &mut self.sums);
+        let n_rows = self.row_force.len();
         for (k, m) in meta.iter().enumerate().take(filled) {
             let (q, row) = (m.q as usize, m.row as usize);
-            let (f, lever, roll) = (
+            let (f, torque_i, torque_j) = (
                 get3(&resp.force, k),
-                get3(&resp.lever, k),
-                get3(&resp.roll, k),
+                get3(&resp.torque_i, k),
+                get3(&resp.torque_j, k),
             );
-            self.xi[q] = get3(&resp.normal, k);
-            // Torques: R_i·lever + roll on i, R_j·lever − roll on j.
-            let (ri, rj) = (lanes.ri(k), lanes.rj(k));
+            self.normal[q] = resp.normal[k];
             self.row_force[row] = add(self.row_force[row], f);
-            self.row_torque[row] = add(self.row_torque[row], axpy(roll, ri, lever));
-            let j = targets[k];
-            let (force_j, torque_j) = (scale(f, -1.0), sub(scale(lever, rj), roll));
-            // j among the rows the chunk owns (nearly always): its total takes the reaction now,
-            // instead of a 56-byte store and its scatter.
+            self.row_torque[row] = add(self.row_torque[row], torque_i);
+            let j = js[q];
+            // j among the rows the chunk owns (nearly always): its total takes the reaction now
+            // (−f: the same bits as adding −f), instead of a 56-byte store and its scatter.
             let local = (j as usize).wrapping_sub(first);
             if local < n_rows {
-                self.row_force[local] = add(self.row_force[local], force_j);
+                self.row_force[local] = sub(self.row_force[local], f);
                 self.row_torque[local] = add(self.row_torque[local], torque_j);
             } else {
                 self.spare[self.n_reactions].write(Reaction {
                     j,
-                    force: force_j,
+                    force: scale(f, -1.0),
                     torque: torque_j,
                 });
                 self.n_reactions += 1;
@@ -148,9 +143,9 @@ const GONE: usize = 64;
 
 /// Zero the Maxwell force of the pairs `gone` (local indices): they left the cut-off.
 #[inline(never)]
-fn forget(xi: &mut [V3], gone: &[u32]) {
+fn forget(normal: &mut [f64], gone: &[u32]) {
     for &q in gone {
-        xi[q as usize] = [0.0; 3];
+        normal[q as usize] = 0.0;
     }
 }
 
@@ -191,13 +186,13 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     list.reserve(pairs.len());
     let PairsMut {
         j: js,
-        xi,
+        normal,
         touching,
         ..
     } = pairs;
     let m = js.len();
     assert!(
-        xi.len() == m && touching.len() == m,
+        normal.len() == m && touching.len() == m,
         "a Maxwell force and a flag per listed pair"
     );
     assert!(m <= u32::MAX as usize, "local pair indices fit in u32");
@@ -213,7 +208,7 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
         first,
     };
     let mut o = FilmOut {
-        xi,
+        normal,
         inside: touching,
         row_force: out.force,
         row_torque: out.torque,
@@ -246,7 +241,7 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
             let reach = (ri + rj) * reach_factor;
             let inside = r2 < reach * reach;
             let k = filled;
-            batch.lanes.set_branch(k, l, rj);
+            batch.lanes.set_branch(k, l, r2, rj);
             batch.meta[k] = FilmMeta {
                 q: q as u32,
                 row: row as u32,
@@ -255,13 +250,13 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
             // (its index always written, the count advanced only for it: no branch on the
             // flags, which the compiler would turn into one on `inside`) and its slot zeroed
             // when the note fills or the chunk ends; a kept pair's slot is rewritten by the
-            // batch. Invariant: `xi` is zero wherever `touching` is false after a step.
+            // batch. Invariant: `normal` is zero wherever `touching` is false after a step.
             let was_inside = o.inside[q];
             o.inside[q] = inside;
             gone[n_gone] = q as u32;
             n_gone += (was_inside & !inside) as usize;
             if n_gone == GONE {
-                forget(o.xi, &gone);
+                forget(o.normal, &gone);
                 n_gone = 0;
             }
             filled += inside as usize;
@@ -274,7 +269,7 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     if filled > 0 {
         o.drain::<MAXWELL, FULL>(&c, &mut batch, filled, &motion, shear_rate);
     }
-    forget(o.xi, &gone[..n_gone]);
+    forget(o.normal, &gone[..n_gone]);
     let n_reactions = o.n_reactions;
     let (groups, lane_sums) = (o.groups, o.sums);
     // SAFETY: the first n_reactions slots of the spare capacity were written above.

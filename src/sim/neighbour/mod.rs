@@ -71,6 +71,7 @@ struct Carried {
     roll: V3,
     force: V3,
     lever: V3,
+    normal: f64,
 }
 
 /// Particles per chunk in the parallel candidate search (amortises rayon task overhead).
@@ -102,6 +103,12 @@ pub struct PairList {
     /// Rolling torque on i (its own history), N·m; j gets −roll. Kept only when `rolling`
     /// (empty otherwise).
     pub roll: Vec<V3>,
+    /// A scalar history per pair, for a list that keeps one (`keeping_normal_history`: the
+    /// lubrication films' Maxwell force along n); empty otherwise. A scalar along n does not
+    /// flip when i and j swap.
+    pub normal: Vec<f64>,
+    /// Whether the list keeps `normal`.
+    pub keeps_normal: bool,
     pub row_start: Vec<u32>,
     pub col_start: Vec<u32>,
     pub col_pair: Vec<u32>,
@@ -121,7 +128,8 @@ pub struct PairList {
 }
 
 /// Mutable views of the per-pair arrays over one range of pairs (what a kernel task owns);
-/// `roll` is empty when the list keeps no rolling history.
+/// `roll` is empty when the list keeps no rolling history, `normal` when it keeps no scalar
+/// history.
 pub struct PairsMut<'a> {
     pub i: &'a [u32],
     pub j: &'a [u32],
@@ -131,6 +139,17 @@ pub struct PairsMut<'a> {
     pub force: &'a mut [V3],
     pub lever: &'a mut [V3],
     pub roll: &'a mut [V3],
+    pub normal: &'a mut [f64],
+}
+
+/// The first `mid` items of a per-pair array that may be empty (kept only by some lists), and
+/// the rest.
+fn split_kept<T>(v: &mut [T], mid: usize) -> (&mut [T], &mut [T]) {
+    if v.is_empty() {
+        (v, &mut [][..])
+    } else {
+        v.split_at_mut(mid)
+    }
 }
 
 impl<'a> PairsMut<'a> {
@@ -152,6 +171,7 @@ impl<'a> PairsMut<'a> {
             force: &mut *self.force,
             lever: &mut *self.lever,
             roll: &mut *self.roll,
+            normal: &mut *self.normal,
         }
     }
 
@@ -164,11 +184,8 @@ impl<'a> PairsMut<'a> {
         let (x0, x1) = self.xi.split_at_mut(mid);
         let (f0, f1) = self.force.split_at_mut(mid);
         let (l0, l1) = self.lever.split_at_mut(mid);
-        let (r0, r1) = if self.roll.is_empty() {
-            (self.roll, &mut [][..])
-        } else {
-            self.roll.split_at_mut(mid)
-        };
+        let (r0, r1) = split_kept(self.roll, mid);
+        let (n0, n1) = split_kept(self.normal, mid);
         (
             PairsMut {
                 i: i0,
@@ -179,6 +196,7 @@ impl<'a> PairsMut<'a> {
                 force: f0,
                 lever: l0,
                 roll: r0,
+                normal: n0,
             },
             PairsMut {
                 i: i1,
@@ -189,6 +207,7 @@ impl<'a> PairsMut<'a> {
                 force: f1,
                 lever: l1,
                 roll: r1,
+                normal: n1,
             },
         )
     }
@@ -227,6 +246,14 @@ impl PairList {
             rolling,
             cap: INITIAL_ROW_CAPACITY,
             ..Default::default()
+        }
+    }
+
+    /// The same list keeping a scalar history per pair (`normal`).
+    pub fn keeping_normal_history(self) -> PairList {
+        PairList {
+            keeps_normal: true,
+            ..self
         }
     }
 
@@ -404,6 +431,10 @@ impl PairList {
         if self.rolling {
             self.roll.resize(m, [0.0; 3]);
         }
+        self.normal.clear();
+        if self.keeps_normal {
+            self.normal.resize(m, 0.0);
+        }
     }
 
     /// Compact the touching pairs (nonzero history or force), renamed by `rank` (old → new
@@ -422,6 +453,11 @@ impl PairList {
                 roll: if self.rolling { self.roll[p] } else { [0.0; 3] },
                 force: self.force[p],
                 lever: self.lever[p],
+                normal: if self.keeps_normal {
+                    self.normal[p]
+                } else {
+                    0.0
+                },
             };
             if let Some(r) = rank {
                 c.i = r[c.i as usize];
@@ -459,6 +495,9 @@ impl PairList {
                 if self.rolling {
                     self.roll[p] = h.roll;
                 }
+                if self.keeps_normal {
+                    self.normal[p] = h.normal;
+                }
                 c += 1;
             }
         }
@@ -476,6 +515,7 @@ impl PairList {
             force: &mut self.force,
             lever: &mut self.lever,
             roll: &mut self.roll,
+            normal: &mut self.normal,
         };
         (pairs, &self.row_start)
     }
@@ -511,6 +551,11 @@ impl PairList {
         self.force = slots.iter().map(|s| s.force).collect();
         self.lever = slots.iter().map(|s| s.lever).collect();
         self.roll = roll.iter().map(|r| r.torque).collect();
+        // A scalar history is not in the slots: its owner restores it (zero until then).
+        self.normal.clear();
+        if self.keeps_normal {
+            self.normal.resize(slots.len(), 0.0);
+        }
         self.row_start.clear();
         self.row_start.resize(n + 1, 0);
         for &i in &self.i {

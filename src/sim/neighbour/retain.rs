@@ -31,6 +31,9 @@ impl PairList {
                 if self.rolling {
                     self.roll[kept] = self.roll[p];
                 }
+                if self.keeps_normal {
+                    self.normal[kept] = self.normal[p];
+                }
                 kept += 1;
             }
             row_end = kept as u32;
@@ -45,6 +48,9 @@ impl PairList {
         self.touching.truncate(kept);
         if self.rolling {
             self.roll.truncate(kept);
+        }
+        if self.keeps_normal {
+            self.normal.truncate(kept);
         }
         debug_assert!(kept <= m);
         self.transpose(n);

@@ -54,7 +54,7 @@ use std::path::{Path, PathBuf};
 /// First bytes of every checkpoint file.
 pub const CHECKPOINT_MAGIC: &[u8; 8] = b"RHEOCKPT";
 /// The payload layout version; bump it whenever a saved struct changes.
-pub const CHECKPOINT_FORMAT: u32 = 4;
+pub const CHECKPOINT_FORMAT: u32 = 5;
 /// Header bytes: magic, format, payload length, SHA-256.
 const HEADER_LEN: usize = 8 + 4 + 8 + 32;
 

@@ -239,6 +239,7 @@ mod tests {
             force: &mut force,
             lever: &mut lever,
             roll: &mut [],
+            normal: &mut [],
         };
         let chunks = n.div_ceil(r);
         let mut store = ParticleLoads::default();
