@@ -2,7 +2,9 @@
 # The lubricated step against the dry one (issue 22), old and new `bench_lubrication`
 # binaries alternated in one run: each round runs OLD then NEW at every N, and each binary
 # itself alternates dry and wet steps on 1 and 2 threads (its rows "1 dry / 1 wet / 2 dry /
-# 2 wet", twice). Prints every row, then the median wet/dry ratio per binary, N and threads.
+# 2 wet", twice; each row the median of ten alternating slices of STEPS/10 steps). Prints
+# every row, then the median wet/dry ratio per binary, N and threads. Compare two builds of
+# the same bench source: build the old commit with the new examples/bench_lubrication.rs.
 # usage: tools/bench_lubrication/run.sh OLD_BIN NEW_BIN [ROUNDS [N_LIST [STEPS]]]
 #   e.g. tools/bench_lubrication/run.sh /work/bench22/old_bench_lubrication \
 #          target/release/examples/bench_lubrication 3 "2000 16000" 1000
