@@ -11,10 +11,12 @@
 //! second members and the touching flags for the many listed pairs that do not touch, and
 //! reads the history only of those that do.
 //!
-//! History (tangential spring, rolling torque) is stored per pair. On a rebuild the old
-//! touching pairs are compacted into a sorted list and merged into the new (sorted) list —
-//! a linear merge, no hashing. On a re-sort the old pairs are first renamed to the new
-//! indices (i < j restored by swapping, which flips the sign of the history) and sorted.
+//! History (tangential spring, rolling torque; a scalar along n, `normal`, for a list that
+//! keeps one: the lubrication films) is stored per pair. On a rebuild the old touching pairs
+//! are compacted into a sorted list and merged into the new (sorted) list — a linear merge,
+//! no hashing. On a re-sort the old pairs are first renamed to the new indices (i < j
+//! restored by swapping, which flips the sign of the vector history, not of the scalar) and
+//! sorted.
 //!
 //! Lives here: the pair list and its linked-cell search (this file), the hierarchical
 //! grids for wide size ratios and walls (`levels`), the linked-cell grid (`grid`), the
