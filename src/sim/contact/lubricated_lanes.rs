@@ -269,9 +269,10 @@ fn film_lanes<const MAXWELL: bool, const FULL: bool, const PADDED: bool>(
         };
         // Tangential force (seed 000 eq. 4) and the torques' resistances (eqs. 5–6), zero
         // for u ≥ a (sheet §1.4–1.5).
-        // ln(a/u) and ln((2a + u)/u) from t ≈ u/a, which does not wait for 1/u; t's rounding
-        // δ = (u − t a)/a (exact by the fused multiply-add) corrected to first order, δ/t ≈
-        // (u − t a)/u, so that ln(a/u) keeps its accuracy as u → a, where it vanishes.
+        // ln(a/u) and ln((2a + u)/u) = ln(2 + t) − ln t from t ≈ u/a, t's rounding δ = (u −
+        // t a)/a (exact by the fused multiply-add) corrected to first order, δ/t ≈ (u − t a)/u:
+        // ln(a/u) to 4e-16 relative even as u → a, where it vanishes (ln of the rounded ratio
+        // a·(1/u) loses it there: 7e-10). Not faster than that ratio, measured: more accurate.
         let t = u * inv_a;
         let ln_t = ln(t) + (-t).mul_add(a, u) * inv_u;
         let ln_au = -ln_t;
