@@ -3,7 +3,8 @@
 //! state, so that a change to the kernel is timed without the run's feedback (a variant that
 //! changes the forces changes the packing, and with it the cost of every later step) and
 //! without the contact pass or the integrator. Prints the time per pass, per film inside the
-//! cut-off, the films listed and inside, the rows per chunk and the reactions deferred.
+//! cut-off, the films listed and inside, the rows per chunk and the reactions deferred. The
+//! state is re-sorted into cell order before it is frozen, as a run keeps it.
 //!
 //! `cargo run --release --example bench_film_pass [-- N [PASSES [ROUNDS [THREADS]]]]`
 //! (defaults 2000, 50, 9, 1): the median of ROUNDS timings of PASSES passes each.
@@ -33,6 +34,9 @@ fn main() {
     let mut sim = Simulation::new(&p).unwrap();
     sim.load_packing(&packing).unwrap();
     sim.run_shear(0.05, 0.05, &mut |_| {}).unwrap();
+    // In cell order, as a run keeps it (a re-sort every 20 list builds): the state loaded from
+    // the packing is not, and at N = 16000 its film pass took 1.5–2.5× as long per film.
+    sim.resort_now().unwrap();
     let (dt, margin, w) = (sim.timestep(), sim.pair_list().skin, sim.world().clone());
     let suspension = p.suspension.as_ref().expect("the scene is a suspension");
     let lubrication = suspension.lubrication.expect("the scene has lubrication");

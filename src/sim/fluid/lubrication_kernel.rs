@@ -27,12 +27,14 @@ use crate::sim::state::world::World;
 use crate::sim::step::loads::Reaction;
 use crate::sim::step::row_chunks::RowLoads;
 
-/// What the kernel keeps of a pair while it waits in a batch: its local pair index and
-/// local row (its branch vector and second radius are already in the batch's lanes).
+/// What the kernel keeps of a pair while it waits in a batch: its local pair index, local
+/// row and second member, each checked by the walk (so that the batch indexes with them
+/// unchecked); its branch vector and second radius are already in the batch's lanes.
 #[derive(Clone, Copy, Default)]
 struct FilmMeta {
     q: u32,
     row: u32,
+    j: u32,
 }
 
 /// A batch of pairs waiting for the law: its lanes, their results and what the kernel keeps
@@ -44,10 +46,8 @@ struct Batch {
     meta: [FilmMeta; FILM_LANES],
 }
 
-/// What a batch gathers for its kept lanes: the chunk's second members, the radii and the
-/// motion.
+/// What a batch gathers for its kept lanes: the radii and the motion.
 struct Motion<'a> {
-    js: &'a [u32],
     radius: &'a [f64],
     vel: &'a [V3],
     omega: &'a [V3],
@@ -86,22 +86,24 @@ impl FilmOut<'_> {
     ) {
         let Batch { lanes, resp, meta } = batch;
         let Motion {
-            js,
             radius,
             vel,
             omega,
             first,
         } = *motion;
         for (k, m) in meta.iter().enumerate().take(filled) {
-            let (i, j) = (first + m.row as usize, js[m.q as usize] as usize);
-            lanes.set_rest(
-                k,
-                radius[i],
-                sub(vel[i], vel[j]),
-                omega[i],
-                omega[j],
-                self.normal[m.q as usize],
-            );
+            let (i, j, q) = (first + m.row as usize, m.j as usize, m.q as usize);
+            // SAFETY: the walk checked i, j < n_particles and q < m before it kept the lane.
+            unsafe {
+                lanes.set_rest(
+                    k,
+                    *radius.get_unchecked(i),
+                    sub(*vel.get_unchecked(i), *vel.get_unchecked(j)),
+                    *omega.get_unchecked(i),
+                    *omega.get_unchecked(j),
+                    *self.normal.get_unchecked(q),
+                );
+            }
         }
         if filled < FILM_LANES {
             lanes.pad(filled);
@@ -115,10 +117,15 @@ impl FilmOut<'_> {
                 get3(&resp.torque_i, k),
                 get3(&resp.torque_j, k),
             );
-            self.normal[q] = resp.normal[k];
-            self.row_force[row] = add(self.row_force[row], f);
-            self.row_torque[row] = add(self.row_torque[row], torque_i);
-            let j = js[q];
+            // SAFETY: the walk checked q < m and row < n_rows before it kept the lane.
+            unsafe {
+                *self.normal.get_unchecked_mut(q) = resp.normal[k];
+                let rf = self.row_force.get_unchecked_mut(row);
+                *rf = add(*rf, f);
+                let rt = self.row_torque.get_unchecked_mut(row);
+                *rt = add(*rt, torque_i);
+            }
+            let j = m.j;
             // j among the rows the chunk owns (nearly always): its total takes the reaction now
             // (−f: the same bits as adding −f), instead of a 56-byte store and its scatter.
             let local = (j as usize).wrapping_sub(first);
@@ -199,9 +206,11 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     let base = rows[out.first] as usize;
     let first = out.first;
     let n_rows = out.rows;
-    assert!(n_rows <= out.force.len(), "totals for the chunk's own rows");
+    assert!(
+        n_rows <= out.force.len() && out.torque.len() == out.force.len(),
+        "totals for the chunk's own rows"
+    );
     let motion = Motion {
-        js,
         radius,
         vel: &w.vel,
         omega: &w.omega,
@@ -245,6 +254,7 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
             batch.meta[k] = FilmMeta {
                 q: q as u32,
                 row: row as u32,
+                j: j as u32,
             };
             // Outside the cut-off the film has no history: a pair that has just left is noted
             // (its index always written, the count advanced only for it: no branch on the

@@ -82,9 +82,23 @@ pub struct MinImage {
 
 impl MinImage {
     /// Branch vector to the nearest image (see `LeesEdwardsCell::min_image`). Most pairs are
-    /// interior: one compare of |d| per axis, the wrap branches rarely taken.
+    /// interior, |d| within the half edge on every axis, where the rule is the identity: the
+    /// three compares are combined without short-circuit into one rarely taken branch (3–6 %
+    /// faster dry steps and film passes than a branch per axis, measured).
     #[inline(always)]
-    pub fn apply(&self, mut d: V3) -> V3 {
+    pub fn apply(&self, d: V3) -> V3 {
+        let h = self.half;
+        if (d[0].abs() > h[0]) | (d[1].abs() > h[1]) | (d[2].abs() > h[2]) {
+            self.wrap_branch(d)
+        } else {
+            d
+        }
+    }
+
+    /// `apply` for a branch vector past a half edge: LE first (a y wrap shifts x by δ), then
+    /// x and z.
+    #[inline(always)]
+    fn wrap_branch(&self, mut d: V3) -> V3 {
         let ([lx, ly, lz], [hx, hy, hz]) = (self.l, self.half);
         if d[1].abs() > hy {
             if d[1] > 0.0 {
