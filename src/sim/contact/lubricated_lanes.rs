@@ -464,12 +464,7 @@ mod tests {
                         assert!((out.normal[k] - f).abs() <= 1e-13 * force_scale, "lane {k}");
                         let total = add(r.normal, r.shear);
                         assert!(close(get3(&out.force, k), total, force_scale));
-                        assert!(
-                            close(get3(&out.torque_i, k), r.torque_i, torque_scale),
-                            "{:?} {:?} {torque_scale}",
-                            get3(&out.torque_i, k),
-                            r.torque_i
-                        );
+                        assert!(close(get3(&out.torque_i, k), r.torque_i, torque_scale));
                         assert!(close(get3(&out.torque_j, k), r.torque_j, torque_scale));
                     }
                     let a = 0.5 * (p.ri + p.rj);

@@ -83,8 +83,8 @@ pub struct MinImage {
 impl MinImage {
     /// Branch vector to the nearest image (see `LeesEdwardsCell::min_image`). Most pairs are
     /// interior, |d| within the half edge on every axis, where the rule is the identity: the
-    /// three compares are combined without short-circuit into one rarely taken branch (3–6 %
-    /// faster dry steps and film passes than a branch per axis, measured).
+    /// three compares are combined without short-circuit into one rarely taken branch (dry steps
+    /// 3–6 % and film passes 2–5 % faster than with a branch per axis, measured).
     #[inline(always)]
     pub fn apply(&self, d: V3) -> V3 {
         let h = self.half;
