@@ -59,29 +59,29 @@ impl FilmLanes {
     /// Put one pair into lane k.
     #[inline(always)]
     pub fn set(&mut self, k: usize, p: &FilmInput) {
-        self.set_branch(k, p.l, p.r2, p.rj);
-        self.set_rest(k, p.ri, p.dv, p.wi, p.wj, p.f);
+        self.set_geometry(k, p.l, p.r2, p.rj, p.f);
+        self.set_motion(k, p.ri, p.dv, p.wi, p.wj);
     }
 
-    /// Put a pair's branch vector, |l|² and second radius into lane k (the kernel stages
-    /// every listed pair's this way and keeps the lane only if the pair is inside the
-    /// cut-off).
+    /// Put a pair's branch vector, |l|², second radius and stored Maxwell force into lane k
+    /// (the kernel stages every listed pair's this way and keeps the lane only if the pair is
+    /// inside the cut-off).
     #[inline(always)]
-    pub fn set_branch(&mut self, k: usize, l: V3, r2: f64, rj: f64) {
+    pub fn set_geometry(&mut self, k: usize, l: V3, r2: f64, rj: f64, f_prev: f64) {
         set3(&mut self.l, k, l);
         self.r2[k] = r2;
         self.rj[k] = rj;
+        self.f_prev[k] = f_prev;
     }
 
-    /// Put the rest of a pair into lane k: the first radius, the motion and the stored
-    /// Maxwell force (gathered for the kept lanes only).
+    /// Put the first radius and the motion of a pair into lane k (gathered for the kept lanes
+    /// only).
     #[inline(always)]
-    pub fn set_rest(&mut self, k: usize, ri: f64, dv: V3, wi: V3, wj: V3, f_prev: f64) {
+    pub fn set_motion(&mut self, k: usize, ri: f64, dv: V3, wi: V3, wj: V3) {
         self.ri[k] = ri;
         set3(&mut self.dv, k, dv);
         set3(&mut self.wi, k, wi);
         set3(&mut self.wj, k, wj);
-        self.f_prev[k] = f_prev;
     }
 
     /// Fill lanes `from..FILM_LANES` with copies of lane 0 (a partial batch computes whole

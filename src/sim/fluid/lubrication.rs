@@ -18,11 +18,12 @@
 //! the step's coupling loads (no store of its own to clear and add). The list is a
 //! `PairList` keeping a scalar history per pair (`normal`: the Maxwell force f along n, on i,
 //! positive apart; a scalar because the element acts along the line of centres, so it does
-//! not flip when i and j swap), of which `touching` says whether the pair was inside the
-//! cut-off at the last evaluation (`normal` is zero where it is not); the loads need no
-//! per-pair output (`xi`, `force`, `lever` and `roll` stay zero). The history is carried
-//! across rebuilds and re-sorts keyed by the global particle ids (a sorted merge), so this
-//! stage never touches the contact list's own carry-over.
+//! not flip when i and j swap), zero where the pair was outside the cut-off at the last
+//! evaluation (zero force is no history: the kernel keeps no `touching` flags, which are set
+//! from the forces where a record or a rebuild reads them); the loads need no per-pair output
+//! (`xi`, `force`, `lever` and `roll` stay zero). The history is carried across rebuilds and
+//! re-sorts keyed by the global particle ids (a sorted merge), so this stage never touches the
+//! contact list's own carry-over.
 //!
 //! Stress parts (seed 000 eq. 13, sheet §2): Σ f ⊗ l of the normal and of the shear
 //! lubrication forces, reduced per fixed chunk of rows (deterministic whatever the threads).
@@ -352,8 +353,13 @@ impl Coupling for LubricationStage {
     /// Every slot of the film list by global ids, its build count, the pairs' Maxwell forces
     /// and the sums of its last evaluation (the barostat reads them at the next step).
     fn save(&self, w: &World) -> Vec<u8> {
+        let mut pairs = SavedPairs::of(&self.list, w);
+        // The kernel keeps no flags: a pair has a history where its force is nonzero.
+        for (slot, f) in pairs.slots.iter_mut().zip(&self.list.normal) {
+            slot.touching = *f != 0.0;
+        }
         let saved = SavedStage {
-            pairs: SavedPairs::of(&self.list, w),
+            pairs,
             normal: self.list.normal.clone(),
             totals: self.totals,
         };
@@ -509,5 +515,73 @@ mod tests {
             })
             .unwrap();
         assert_eq!(w.id[stage.list.i[p01] as usize], 1);
+    }
+
+    /// A film that leaves the cut-off while still listed forgets its Maxwell force: its slot
+    /// is zero and it loads neither sphere; when it comes back inside, its first force is that
+    /// of a film without history (the same bits as a fresh stage's), not a continuation of the
+    /// force it had.
+    #[test]
+    fn a_film_that_leaves_the_cut_off_and_comes_back_starts_without_history() {
+        let (r, dt) = (5e-4, 1e-5);
+        let cell = LeesEdwardsCell {
+            l: [20.0 * r; 3],
+            offset: 0.0,
+        };
+        let law = || LubricatedNormal {
+            lubrication: Lubrication::new(
+                1.0,
+                TangentialLubrication::FrankelAcrivos,
+                true,
+                true,
+                0.01,
+                0.5,
+            )
+            .unwrap(),
+            maxwell: MaxwellNormal::new(100.0).unwrap(),
+        };
+        // Gap h in units of r (the cut-off is h < 0.5 a = 0.5 r; the list keeps h < 0.65 r).
+        let pair = |h: f64| {
+            let pos = vec![
+                [5.0 * r, 5.0 * r, 5.0 * r],
+                [(7.0 + h) * r, 5.0 * r, 5.0 * r],
+            ];
+            let mut w = World::new(cell, pos, vec![r; 2], 2500.0);
+            w.vel[1] = [-1e-3, 0.0, 0.0];
+            w
+        };
+        let stage_at = |w: &World| {
+            let mut s =
+                LubricationStage::new(law(), NormalLubricationScheme::Maxwell, r, 0.15 * r, 2500.0);
+            s.build(w);
+            s
+        };
+        let mut w = pair(0.2);
+        let mut stage = stage_at(&w);
+        assert_eq!(stage.list.len(), 1);
+        for _ in 0..20 {
+            stage.forces(&w, dt);
+        }
+        let loaded = stage.list.normal[0];
+        assert!(
+            loaded > 0.0,
+            "an approaching film pushes the spheres apart (positive along n): {loaded}"
+        );
+        // Outside the cut-off, still listed (no rebuild).
+        w.pos[1][0] = (7.0 + 0.6) * r;
+        stage.forces(&w, dt);
+        assert_eq!(stage.list.len(), 1);
+        assert_eq!(stage.list.normal[0], 0.0);
+        assert_eq!(stage.totals.pairs, 0.0);
+        assert_eq!(stage.loads.force, vec![[0.0; 3]; 2]);
+        // Back inside: the force of a fresh film.
+        w.pos[1][0] = (7.0 + 0.2) * r;
+        stage.forces(&w, dt);
+        let mut fresh = stage_at(&w);
+        fresh.forces(&w, dt);
+        assert_eq!(stage.totals.pairs, 1.0);
+        assert_eq!(stage.list.normal[0], fresh.list.normal[0]);
+        assert_ne!(stage.list.normal[0], loaded);
+        assert_eq!(stage.loads.force, fresh.loads.force);
     }
 }

@@ -5,16 +5,17 @@
 //! (`contact::lubricated_lanes`), which also adds the batch's stress and stiffness sums to
 //! per-lane totals (all of Σ f ⊗ l on a measured step, its diagonal otherwise); the batch's
 //! Maxwell forces along n are then stored in the list's `normal` (the per-pair state:
-//! checkpoints and re-sorts carry it; a pair's `touching` flag says it was inside the cut-off
-//! at the last evaluation, so that the walk reads and writes one byte per listed pair and
-//! clears the force only of a pair that has just left) and its loads added in pair order to the
-//! row totals the chunk owns: the force and torque on i, and those on j too when j is one of
-//! those rows, else a deferred reaction (scattered by `loads::ParticleLoads::scatter_onto`
-//! after every chunk). The stage runs the chunks in two phases (`step::paired_chunks`), so a
-//! chunk owns its own rows and the next chunk's, which hold nearly every j (all but 2–4 % of
-//! the films, those across the periodic wrap); each row's sum runs in the same order on any
-//! number of threads, the lanes' sums are added in lane order at the chunk's end and the
-//! chunks' in chunk order: the same bits on any number of threads.
+//! checkpoints and re-sorts carry it; the walk moves each listed pair's force into its lane and
+//! zeroes the slot, so that a pair outside the cut-off is left without history and one kept
+//! has its slot rewritten, with no flag to read or keep per pair: zero force is no history)
+//! and its loads added in pair order to the row totals the chunk owns: the force and torque
+//! on i, and those on j too when j is one of those rows, else a deferred reaction (scattered
+//! by `loads::ParticleLoads::scatter_onto` after every chunk). The stage runs the chunks in
+//! two phases (`step::paired_chunks`), so a chunk owns its own rows and the next chunk's,
+//! which hold nearly every j (all but 2–4 % of the films, those across the periodic wrap);
+//! each row's sum runs in the same order on any number of threads, the lanes' sums are added
+//! in lane order at the chunk's end and the chunks' in chunk order: the same bits on any
+//! number of threads.
 
 use crate::sim::base::lanes::get3;
 use crate::sim::base::vec3::*;
@@ -60,9 +61,6 @@ struct Motion<'a> {
 struct FilmOut<'a> {
     /// The pairs' Maxwell forces along n (the list's `normal`).
     normal: &'a mut [f64],
-    /// Whether each pair was inside the cut-off at the last evaluation (the list's
-    /// `touching` flags).
-    inside: &'a mut [bool],
     row_force: &'a mut [V3],
     row_torque: &'a mut [V3],
     spare: &'a mut [std::mem::MaybeUninit<Reaction>],
@@ -73,8 +71,8 @@ struct FilmOut<'a> {
 }
 
 impl FilmOut<'_> {
-    /// Gather the rest of the first `filled` lanes of the batch (their branch vectors are
-    /// staged), run the law and store the results in lane order (= pair order).
+    /// Gather the motion of the first `filled` lanes of the batch (their geometry and Maxwell
+    /// forces are staged), run the law and store the results in lane order (= pair order).
     #[inline(always)]
     fn drain<const MAXWELL: bool, const FULL: bool>(
         &mut self,
@@ -92,16 +90,15 @@ impl FilmOut<'_> {
             first,
         } = *motion;
         for (k, m) in meta.iter().enumerate().take(filled) {
-            let (i, j, q) = (first + m.row as usize, m.j as usize, m.q as usize);
-            // SAFETY: the walk checked i, j < n_particles and q < m before it kept the lane.
+            let (i, j) = (first + m.row as usize, m.j as usize);
+            // SAFETY: the walk checked i, j < n_particles before it kept the lane.
             unsafe {
-                lanes.set_rest(
+                lanes.set_motion(
                     k,
                     *radius.get_unchecked(i),
                     sub(*vel.get_unchecked(i), *vel.get_unchecked(j)),
                     *omega.get_unchecked(i),
                     *omega.get_unchecked(j),
-                    *self.normal.get_unchecked(q),
                 );
             }
         }
@@ -145,17 +142,6 @@ impl FilmOut<'_> {
     }
 }
 
-/// Pairs that left the cut-off noted before their slots are zeroed (`forget`).
-const GONE: usize = 64;
-
-/// Zero the Maxwell force of the pairs `gone` (local indices): they left the cut-off.
-#[inline(never)]
-fn forget(normal: &mut [f64], gone: &[u32]) {
-    for &q in gone {
-        normal[q as usize] = 0.0;
-    }
-}
-
 /// One row chunk of the film list (`MAXWELL`: the visco-elastic normal element, else the
 /// explicit dashpot; `FULL`: all of Σ f ⊗ l, else its diagonal): forces into the pair slots,
 /// loads added to the row totals of `out` (which hold the particles' other loads, or zero)
@@ -163,10 +149,10 @@ fn forget(normal: &mut [f64], gone: &[u32]) {
 /// chunk's sums returned.
 ///
 /// The walk does not branch on the cut-off: whether a pair is inside it is as good as random
-/// to the branch predictor (about half the listed pairs are), and the mispredictions cost more
-/// than the walk itself. Every pair's geometry is staged in the next free lane, and the lane
-/// is kept (`filled` advanced) only if the pair is inside; the motion and the Maxwell force
-/// are gathered for the kept lanes when the batch is full.
+/// to the branch predictor, and the mispredictions cost more than the walk itself. Every
+/// pair's geometry and Maxwell force are staged in the next free lane (its slot zeroed), and
+/// the lane is kept (`filled` advanced) only if the pair is inside; the motion is gathered for
+/// the kept lanes when the batch is full.
 pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     law: &LubricatedNormal,
     w: &World,
@@ -191,17 +177,9 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     let list = &mut out.reactions.items;
     list.clear();
     list.reserve(pairs.len());
-    let PairsMut {
-        j: js,
-        normal,
-        touching,
-        ..
-    } = pairs;
+    let PairsMut { j: js, normal, .. } = pairs;
     let m = js.len();
-    assert!(
-        normal.len() == m && touching.len() == m,
-        "a Maxwell force and a flag per listed pair"
-    );
+    assert_eq!(normal.len(), m, "a Maxwell force per listed pair");
     assert!(m <= u32::MAX as usize, "local pair indices fit in u32");
     let base = rows[out.first] as usize;
     let first = out.first;
@@ -218,7 +196,6 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     };
     let mut o = FilmOut {
         normal,
-        inside: touching,
         row_force: out.force,
         row_torque: out.torque,
         spare: list.spare_capacity_mut(),
@@ -229,7 +206,6 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     };
     let mut batch = Batch::default();
     let mut filled = 0usize;
-    let (mut gone, mut n_gone) = ([0u32; GONE], 0usize);
     let shear_rate = w.shear_rate;
     for row in 0..n_rows {
         let i = first + row;
@@ -250,25 +226,16 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
             let reach = (ri + rj) * reach_factor;
             let inside = r2 < reach * reach;
             let k = filled;
-            batch.lanes.set_branch(k, l, r2, rj);
+            // The stored force goes into the lane and its slot is zeroed: a pair kept has its
+            // slot rewritten by the batch, one outside the cut-off has no history.
+            let f_prev = o.normal[q];
+            o.normal[q] = 0.0;
+            batch.lanes.set_geometry(k, l, r2, rj, f_prev);
             batch.meta[k] = FilmMeta {
                 q: q as u32,
                 row: row as u32,
                 j: j as u32,
             };
-            // Outside the cut-off the film has no history: a pair that has just left is noted
-            // (its index always written, the count advanced only for it: no branch on the
-            // flags, which the compiler would turn into one on `inside`) and its slot zeroed
-            // when the note fills or the chunk ends; a kept pair's slot is rewritten by the
-            // batch. Invariant: `normal` is zero wherever `touching` is false after a step.
-            let was_inside = o.inside[q];
-            o.inside[q] = inside;
-            gone[n_gone] = q as u32;
-            n_gone += (was_inside & !inside) as usize;
-            if n_gone == GONE {
-                forget(o.normal, &gone);
-                n_gone = 0;
-            }
             filled += inside as usize;
             if filled == FILM_LANES {
                 o.drain::<MAXWELL, FULL>(&c, &mut batch, filled, &motion, shear_rate);
@@ -279,7 +246,6 @@ pub(crate) fn film_chunk<const MAXWELL: bool, const FULL: bool>(
     if filled > 0 {
         o.drain::<MAXWELL, FULL>(&c, &mut batch, filled, &motion, shear_rate);
     }
-    forget(o.normal, &gone[..n_gone]);
     let n_reactions = o.n_reactions;
     let (groups, lane_sums) = (o.groups, o.sums);
     // SAFETY: the first n_reactions slots of the spare capacity were written above.
