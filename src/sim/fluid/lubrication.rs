@@ -449,6 +449,23 @@ mod tests {
     use crate::sim::contact::lubrication::TangentialLubrication;
     use crate::sim::state::cell::LeesEdwardsCell;
 
+    /// Films of a 1 Pa s fluid (Frankel–Acrivos, both torques, ε = 0.01, cut-off 0.5 a)
+    /// with a Maxwell spring of 100 N/m.
+    fn film_law() -> LubricatedNormal {
+        LubricatedNormal {
+            lubrication: Lubrication::new(
+                1.0,
+                TangentialLubrication::FrankelAcrivos,
+                true,
+                true,
+                0.01,
+                0.5,
+            )
+            .unwrap(),
+            maxwell: MaxwellNormal::new(100.0).unwrap(),
+        }
+    }
+
     /// A re-sort that reverses the particles' order swaps every pair's members (i < j in
     /// local indices); the Maxwell force along n must come back on the same pair (by global
     /// ids) with the same value — the scalar does not flip, since n flips with the members —
@@ -465,18 +482,7 @@ mod tests {
             .map(|k| [r * (2.0 + 2.1 * k as f64), 5.0 * r, 5.0 * r])
             .collect();
         let mut w = World::new(cell, pos, vec![r; 5], 2500.0);
-        let law = LubricatedNormal {
-            lubrication: Lubrication::new(
-                1.0,
-                TangentialLubrication::FrankelAcrivos,
-                true,
-                true,
-                0.01,
-                0.5,
-            )
-            .unwrap(),
-            maxwell: MaxwellNormal::new(100.0).unwrap(),
-        };
+        let law = film_law();
         let mut stage =
             LubricationStage::new(law, NormalLubricationScheme::Maxwell, r, 0.15 * r, 2500.0);
         stage.build(&w);
@@ -528,18 +534,6 @@ mod tests {
             l: [20.0 * r; 3],
             offset: 0.0,
         };
-        let law = || LubricatedNormal {
-            lubrication: Lubrication::new(
-                1.0,
-                TangentialLubrication::FrankelAcrivos,
-                true,
-                true,
-                0.01,
-                0.5,
-            )
-            .unwrap(),
-            maxwell: MaxwellNormal::new(100.0).unwrap(),
-        };
         // Gap h in units of r (the cut-off is h < 0.5 a = 0.5 r; the list keeps h < 0.65 r).
         let pair = |h: f64| {
             let pos = vec![
@@ -551,8 +545,13 @@ mod tests {
             w
         };
         let stage_at = |w: &World| {
-            let mut s =
-                LubricationStage::new(law(), NormalLubricationScheme::Maxwell, r, 0.15 * r, 2500.0);
+            let mut s = LubricationStage::new(
+                film_law(),
+                NormalLubricationScheme::Maxwell,
+                r,
+                0.15 * r,
+                2500.0,
+            );
             s.build(w);
             s
         };
