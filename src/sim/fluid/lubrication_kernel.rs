@@ -30,7 +30,8 @@ use crate::sim::step::row_chunks::RowLoads;
 
 /// What the kernel keeps of a pair while it waits in a batch: its local pair index, local
 /// row and second member, each checked by the walk (so that the batch indexes with them
-/// unchecked); its branch vector and second radius are already in the batch's lanes.
+/// unchecked); its branch vector, second radius and Maxwell force are already in the batch's
+/// lanes.
 #[derive(Clone, Copy, Default)]
 struct FilmMeta {
     q: u32,

@@ -95,6 +95,8 @@ pub struct PairList {
     /// so the kernel reads it instead of the second member's mass.
     pub m_eff: Vec<EffectiveMass>,
     /// The pair touched at the last force evaluation (its history and output are nonzero).
+    /// The film list's kernel does not keep these flags: its history is `normal`, zero where
+    /// none (the stage sets the flags from it where a record reads them).
     pub touching: Vec<bool>,
     /// Tangential spring ξ (displacement of i relative to j at the contact), m.
     pub xi: Vec<V3>,
